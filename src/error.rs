@@ -1,0 +1,154 @@
+//! Typed errors of the core: aircraft data, model evaluation and simulation.
+//!
+//! Every variant says *what* went wrong and *where* (table, variable, time), so that the
+//! faces (CLI, FMU, Python) can show the message as it is.
+
+use thiserror::Error;
+
+/// A problem with aircraft data (an embedded data set or a user's aircraft file).
+#[derive(Debug, Error, Clone, PartialEq)]
+#[non_exhaustive]
+pub enum DataError {
+    /// The file is not valid TOML or does not have the expected fields.
+    #[error("aircraft data: cannot parse: {message}")]
+    Parse {
+        /// The parser's message (with line and column).
+        message: String,
+    },
+    /// A file could not be read.
+    #[error("aircraft data: cannot read {path}: {message}")]
+    Io {
+        /// The path that was asked for.
+        path: String,
+        /// The operating system's message.
+        message: String,
+    },
+    /// A table is missing from the data.
+    #[error("aircraft data: table `{table}` is missing")]
+    MissingTable {
+        /// The table's key.
+        table: String,
+    },
+    /// A table's values do not have the shape its axes imply.
+    #[error("aircraft data: table `{table}`: {problem}")]
+    Shape {
+        /// The table's key.
+        table: String,
+        /// What is wrong, e.g. "row 3 has 11 values, the `alpha_deg` axis has 12 breakpoints".
+        problem: String,
+    },
+    /// Breakpoints of an axis are not strictly increasing (or too few).
+    #[error("aircraft data: table `{table}`, axis `{axis}`: {problem}")]
+    Axis {
+        /// The table's key.
+        table: String,
+        /// The axis name.
+        axis: String,
+        /// What is wrong.
+        problem: String,
+    },
+    /// A value is NaN or infinite.
+    #[error("aircraft data: `{location}` is not finite ({value})")]
+    NonFinite {
+        /// Where: a table cell (`cx[2][5]`) or a constant (`constants.span_ft`).
+        location: String,
+        /// The offending value.
+        value: f64,
+    },
+    /// A constant is outside the range in which the model makes sense.
+    #[error("aircraft data: `{name}` = {value} is invalid: {problem}")]
+    InvalidConstant {
+        /// The constant's name.
+        name: String,
+        /// Its value.
+        value: f64,
+        /// Why it is rejected.
+        problem: String,
+    },
+}
+
+/// A model cannot be evaluated at the given state and controls.
+#[derive(Debug, Error, Clone, PartialEq)]
+#[non_exhaustive]
+pub enum ModelError {
+    /// An input (state or control) is NaN or infinite.
+    #[error("{kind} `{name}` is not finite ({value})")]
+    NonFinite {
+        /// "state" or "control".
+        kind: &'static str,
+        /// The variable's name.
+        name: &'static str,
+        /// The offending value.
+        value: f64,
+    },
+    /// A variable is outside the domain where the model's equations are defined
+    /// (not the data envelope: outside this domain the equations divide by zero or read
+    /// beyond any sensible extrapolation).
+    #[error("`{name}` = {value} is outside the model's domain [{min}, {max}]")]
+    OutOfDomain {
+        /// The variable's name.
+        name: &'static str,
+        /// Its value.
+        value: f64,
+        /// Lower limit of the domain.
+        min: f64,
+        /// Upper limit of the domain.
+        max: f64,
+    },
+    /// A vector has the wrong number of elements.
+    #[error("{what}: expected {expected} values, got {found}")]
+    Length {
+        /// What was being read (e.g. "state").
+        what: &'static str,
+        /// The required length.
+        expected: usize,
+        /// The given length.
+        found: usize,
+    },
+}
+
+/// A simulation step failed; the simulation's state is left as it was before the step.
+#[derive(Debug, Error, Clone, PartialEq)]
+#[non_exhaustive]
+pub enum SimError {
+    /// The model could not be evaluated during the step.
+    #[error("at t = {t_s} s: {source}")]
+    Model {
+        /// Simulation time at the start of the failed step.
+        t_s: f64,
+        /// What the model reported.
+        source: ModelError,
+    },
+    /// The integrated state became NaN or infinite (numerical blow-up).
+    #[error("at t = {t_s} s: state `{name}` became non-finite; step rejected")]
+    NonFiniteState {
+        /// Simulation time at the start of the failed step.
+        t_s: f64,
+        /// The first non-finite state variable.
+        name: &'static str,
+    },
+    /// A step size or duration is not a positive finite number.
+    #[error("`{name}` = {value} must be a positive finite number")]
+    InvalidStep {
+        /// The argument's name (`dt_s`, `duration_s`, ...).
+        name: &'static str,
+        /// Its value.
+        value: f64,
+    },
+    /// The adaptive integrator could not meet its tolerance.
+    #[error("at t = {t_s} s: adaptive step size fell to {h_s} s without meeting the tolerance")]
+    StepSizeTooSmall {
+        /// Time at which the step size collapsed.
+        t_s: f64,
+        /// The step size reached.
+        h_s: f64,
+    },
+    /// The simulation already ended (ground contact, or envelope exit with the stop policy).
+    #[error("the flight ended at t = {t_s} s ({reason}); reset the simulation to fly again")]
+    Ended {
+        /// When it ended.
+        t_s: f64,
+        /// Why it ended.
+        reason: String,
+    },
+}

@@ -1,0 +1,359 @@
+//! The Stevens & Lewis nonlinear F-16 (Sec. 3.5 and App. A; aero data from NASA TP-1538).
+//!
+//! Data flow of one evaluation: state + controls → air data ([`crate::atmosphere`]) →
+//! engine ([`engine`]) and aerodynamic coefficients ([`aero`]) → body forces and moments →
+//! flat-Earth equations of motion ([`crate::rigid_body`]).
+
+pub mod aero;
+pub mod data;
+pub mod engine;
+
+use std::sync::Arc;
+
+use crate::aircraft::{
+    check_finite, check_open_domain, Aircraft, Derivatives, EnvelopeLimit, VarInfo, VarKind,
+};
+use crate::atmosphere::{air_data, MAX_ALT_FT};
+use crate::error::{DataError, ModelError};
+use crate::rigid_body::{flat_earth, idx, ForcesMoments, InertiaConstants, MassProperties};
+pub use data::{DataVariant, F16Data};
+
+/// Degrees per radian as the book's listing writes it (RTOD = 57.29578).
+pub const RTOD: f64 = 57.29578;
+
+/// F-16 state vector (13): [`STATE_INFO`] order.
+pub type F16State = [f64; 13];
+/// F-16 controls (4): throttle, elevator, aileron, rudder.
+pub type F16Controls = [f64; 4];
+/// F-16 outputs (5): [`OUTPUT_INFO`] order.
+pub type F16Outputs = [f64; 5];
+
+/// Index of the engine power state (%), after the 12 rigid-body states.
+pub const POWER: usize = 12;
+
+/// Control indices.
+pub mod ctrl {
+    /// Throttle, 0..1.
+    pub const THROTTLE: usize = 0;
+    /// Elevator, deg.
+    pub const ELEVATOR: usize = 1;
+    /// Aileron, deg.
+    pub const AILERON: usize = 2;
+    /// Rudder, deg.
+    pub const RUDDER: usize = 3;
+}
+
+/// Output indices.
+pub mod out {
+    /// Normal load factor AN = −AZ/g, g.
+    pub const AN: usize = 0;
+    /// Lateral load factor ALAT = AY/g, g.
+    pub const ALAT: usize = 1;
+    /// Mach number.
+    pub const MACH: usize = 2;
+    /// Dynamic pressure, lbf/ft².
+    pub const QBAR: usize = 3;
+    /// Thrust, lbf.
+    pub const THRUST: usize = 4;
+}
+
+const fn var(name: &'static str, unit: &'static str, description: &'static str) -> VarInfo {
+    VarInfo {
+        name,
+        unit,
+        description,
+    }
+}
+
+/// The F-16 state variables (the book's X(1)..X(13)).
+pub const STATE_INFO: [VarInfo; 13] = [
+    var("vt_fps", "ft/s", "true airspeed"),
+    var("alpha_rad", "rad", "angle of attack"),
+    var("beta_rad", "rad", "sideslip angle"),
+    var("phi_rad", "rad", "roll angle (Euler)"),
+    var("theta_rad", "rad", "pitch angle (Euler)"),
+    var("psi_rad", "rad", "yaw angle (Euler)"),
+    var("p_rps", "rad/s", "body roll rate"),
+    var("q_rps", "rad/s", "body pitch rate"),
+    var("r_rps", "rad/s", "body yaw rate"),
+    var("north_ft", "ft", "north position"),
+    var("east_ft", "ft", "east position"),
+    var("alt_ft", "ft", "altitude (positive up)"),
+    var("power_pct", "%", "engine power (lag state, 0..100)"),
+];
+
+/// The F-16 controls.
+pub const CONTROL_INFO: [VarInfo; 4] = [
+    var("throttle", "1", "throttle position, 0..1"),
+    var("elevator_deg", "deg", "elevator deflection"),
+    var("aileron_deg", "deg", "aileron deflection"),
+    var("rudder_deg", "deg", "rudder deflection"),
+];
+
+/// The F-16 outputs the book defines.
+pub const OUTPUT_INFO: [VarInfo; 5] = [
+    var(
+        "an_g",
+        "g",
+        "normal load factor -AZ/g at the c.g. (aero + thrust)",
+    ),
+    var("alat_g", "g", "lateral load factor AY/g at the c.g."),
+    var("mach", "1", "Mach number"),
+    var("qbar_psf", "lbf/ft^2", "dynamic pressure"),
+    var("thrust_lbf", "lbf", "engine thrust"),
+];
+
+/// Lowest altitude the model accepts, ft: at and below it the book's thrust-table index
+/// would leave its array (the book has no lower clamp). Between this and 0 ft the thrust
+/// tables are extrapolated linearly, as the book's code does.
+pub const MIN_ALT_FT: f64 = -10_000.0;
+
+/// Which moment-equation constants to use.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum InertiaForm {
+    /// The listing's rounded c1..c9 — what the book's published results were computed with.
+    #[default]
+    PublishedRounded,
+    /// The exact constants computed from the inertia matrix.
+    Exact,
+}
+
+/// The nonlinear F-16: data, c.g. position and inertia form. Cheap to clone (the data are
+/// shared, immutable).
+#[derive(Debug, Clone)]
+pub struct F16 {
+    data: Arc<F16Data>,
+    xcg: f64,
+    inertia_form: InertiaForm,
+    mass: MassProperties,
+    envelope: [EnvelopeLimit; 6],
+}
+
+impl Default for F16 {
+    fn default() -> Self {
+        F16::new()
+    }
+}
+
+impl F16 {
+    /// The book's F-16 at the reference c.g. (0.35 c̄) with the published inertia constants.
+    pub fn new() -> F16 {
+        F16::from_data(F16Data::embedded())
+    }
+
+    /// An F-16 from a validated data set (e.g. a user's aircraft file).
+    pub fn from_data(data: Arc<F16Data>) -> F16 {
+        F16 {
+            mass: mass_properties(&data, InertiaForm::PublishedRounded),
+            envelope: envelope(&data),
+            xcg: data.constants.xcg_ref,
+            inertia_form: InertiaForm::PublishedRounded,
+            data,
+        }
+    }
+
+    /// The same aircraft with the c.g. at `xcg` (fraction of c̄; must be finite and within
+    /// the chord, 0..1).
+    pub fn with_xcg(mut self, xcg: f64) -> Result<F16, DataError> {
+        if !(xcg.is_finite() && (0.0..=1.0).contains(&xcg)) {
+            return Err(DataError::InvalidConstant {
+                name: "xcg".into(),
+                value: xcg,
+                problem: "must be a finite fraction of the mean chord in [0, 1]".into(),
+            });
+        }
+        self.xcg = xcg;
+        Ok(self)
+    }
+
+    /// The same aircraft with the given moment-equation constants.
+    pub fn with_inertia(mut self, form: InertiaForm) -> F16 {
+        self.inertia_form = form;
+        self.mass = mass_properties(&self.data, form);
+        self
+    }
+
+    /// The same aircraft with a documented data variant applied.
+    pub fn with_variant(self, variant: DataVariant) -> F16 {
+        let data = Arc::new(self.data.with_variant(variant));
+        F16::from_data(data)
+            .with_inertia(self.inertia_form)
+            .with_xcg(self.xcg)
+            .expect("xcg was already validated")
+    }
+
+    /// c.g. position, fraction of c̄.
+    pub fn xcg(&self) -> f64 {
+        self.xcg
+    }
+
+    /// The inertia form in use.
+    pub fn inertia_form(&self) -> InertiaForm {
+        self.inertia_form
+    }
+
+    /// The data set.
+    pub fn data(&self) -> &F16Data {
+        &self.data
+    }
+
+    /// Mass properties used by the equations of motion.
+    pub fn mass_properties(&self) -> &MassProperties {
+        &self.mass
+    }
+}
+
+fn mass_properties(d: &F16Data, form: InertiaForm) -> MassProperties {
+    let k = &d.constants;
+    let inertia = match form {
+        InertiaForm::PublishedRounded => InertiaConstants {
+            c: k.c_published_rounded,
+        },
+        InertiaForm::Exact => InertiaConstants::from_inertia(
+            k.jx_slug_ft2,
+            k.jy_slug_ft2,
+            k.jz_slug_ft2,
+            k.jxz_slug_ft2,
+        ),
+    };
+    MassProperties {
+        inv_mass_per_slug: k.inv_mass_per_slug,
+        g_fps2: k.g_fps2,
+        inertia,
+        hx_slug_ft2_ps: k.engine_momentum_slug_ft2_ps,
+    }
+}
+
+fn envelope(d: &F16Data) -> [EnvelopeLimit; 6] {
+    let e = &d.envelope;
+    let lim = |var, name, r: [f64; 2], scale: f64| EnvelopeLimit {
+        var,
+        name,
+        min: r[0] * scale,
+        max: r[1] * scale,
+    };
+    let rad = 1.0 / RTOD;
+    [
+        lim(VarKind::State(idx::ALPHA), "alpha_rad", e.alpha_deg, rad),
+        lim(VarKind::State(idx::BETA), "beta_rad", e.beta_deg, rad),
+        lim(
+            VarKind::Control(ctrl::THROTTLE),
+            "throttle",
+            e.throttle,
+            1.0,
+        ),
+        lim(
+            VarKind::Control(ctrl::ELEVATOR),
+            "elevator_deg",
+            e.elevator_deg,
+            1.0,
+        ),
+        lim(
+            VarKind::Control(ctrl::AILERON),
+            "aileron_deg",
+            e.aileron_deg,
+            1.0,
+        ),
+        lim(
+            VarKind::Control(ctrl::RUDDER),
+            "rudder_deg",
+            e.rudder_deg,
+            1.0,
+        ),
+    ]
+}
+
+impl Aircraft for F16 {
+    type State = F16State;
+    type Controls = F16Controls;
+    type Outputs = F16Outputs;
+
+    fn name(&self) -> &'static str {
+        "f16"
+    }
+    fn state_info(&self) -> &'static [VarInfo] {
+        &STATE_INFO
+    }
+    fn control_info(&self) -> &'static [VarInfo] {
+        &CONTROL_INFO
+    }
+    fn output_info(&self) -> &'static [VarInfo] {
+        &OUTPUT_INFO
+    }
+    fn envelope(&self) -> &[EnvelopeLimit] {
+        &self.envelope
+    }
+    fn altitude_index(&self) -> usize {
+        idx::ALT
+    }
+
+    /// Subroutine F of the book, in the order of its listing.
+    fn derivatives(
+        &self,
+        x: &F16State,
+        u: &F16Controls,
+    ) -> Result<Derivatives<F16State, F16Outputs>, ModelError> {
+        check_finite("state", x, &STATE_INFO)?;
+        check_finite("control", u, &CONTROL_INFO)?;
+        let half_pi = core::f64::consts::FRAC_PI_2;
+        check_open_domain("vt_fps", x[idx::VT], 0.0, f64::INFINITY)?;
+        check_open_domain("beta_rad", x[idx::BETA], -half_pi, half_pi)?;
+        check_open_domain("theta_rad", x[idx::THETA], -half_pi, half_pi)?;
+        check_open_domain("alt_ft", x[idx::ALT], MIN_ALT_FT, MAX_ALT_FT)?;
+
+        let d = &*self.data;
+        let k = &d.constants;
+        let vt = x[idx::VT];
+        let alt = x[idx::ALT];
+        let power = x[POWER];
+
+        let air = air_data(vt, alt, k.rho0_slug_per_ft3);
+        let cpow = engine::commanded_power_pct(u[ctrl::THROTTLE]);
+        let power_dot = engine::power_rate_pct_ps(power, cpow);
+        let thrust = engine::thrust_lbf(d, power, alt, air.mach);
+
+        let c = aero::coefficients(
+            d,
+            &aero::AeroInput {
+                vt_fps: vt,
+                alpha_deg: x[idx::ALPHA] * RTOD,
+                beta_deg: x[idx::BETA] * RTOD,
+                p_rps: x[idx::P],
+                q_rps: x[idx::Q],
+                r_rps: x[idx::R],
+                elevator_deg: u[ctrl::ELEVATOR],
+                aileron_deg: u[ctrl::AILERON],
+                rudder_deg: u[ctrl::RUDDER],
+                xcg: self.xcg,
+            },
+        );
+
+        let qs = air.qbar_psf * k.wing_area_ft2;
+        let qsb = qs * k.span_ft;
+        let fm = ForcesMoments {
+            fx_lbf: qs * c.cx + thrust,
+            fy_lbf: qs * c.cy,
+            fz_lbf: qs * c.cz,
+            l_ftlbf: qsb * c.cl,
+            m_ftlbf: qs * k.mean_chord_ft * c.cm,
+            n_ftlbf: qsb * c.cn,
+        };
+        let rb = flat_earth(x, &fm, &self.mass);
+
+        let mut xd = [0.0; 13];
+        xd[..12].copy_from_slice(&rb.xdot);
+        xd[POWER] = power_dot;
+        let g = k.g_fps2;
+        let outputs = [
+            -rb.az_fps2 / g,
+            rb.ay_fps2 / g,
+            air.mach,
+            air.qbar_psf,
+            thrust,
+        ];
+        Ok(Derivatives {
+            state_dot: xd,
+            outputs,
+        })
+    }
+}

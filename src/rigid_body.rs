@@ -1,0 +1,211 @@
+//! Flat-Earth rigid-body equations of motion (Stevens & Lewis Sec. 2.5 and the F-16
+//! subroutine F of Sec. 3.5 / App. A).
+//!
+//! Body-axis 6-DOF over a flat, non-rotating Earth taken as inertial; Euler angles
+//! (ψ, θ, φ from NED to body); velocity in wind-axis form (VT, α, β); NED position with
+//! altitude positive up; constant gravity. The force and moment inputs exclude gravity,
+//! which is added here. This module knows nothing about aerodynamics: any aircraft (or the
+//! force-free test body) supplies forces and moments.
+
+/// Indices of the 12 rigid-body states, shared by every flat-Earth aircraft.
+pub mod idx {
+    /// True airspeed, ft/s.
+    pub const VT: usize = 0;
+    /// Angle of attack, rad.
+    pub const ALPHA: usize = 1;
+    /// Sideslip, rad.
+    pub const BETA: usize = 2;
+    /// Roll angle, rad.
+    pub const PHI: usize = 3;
+    /// Pitch angle, rad.
+    pub const THETA: usize = 4;
+    /// Yaw angle, rad.
+    pub const PSI: usize = 5;
+    /// Body roll rate, rad/s.
+    pub const P: usize = 6;
+    /// Body pitch rate, rad/s.
+    pub const Q: usize = 7;
+    /// Body yaw rate, rad/s.
+    pub const R: usize = 8;
+    /// North position, ft.
+    pub const NORTH: usize = 9;
+    /// East position, ft.
+    pub const EAST: usize = 10;
+    /// Altitude (positive up), ft.
+    pub const ALT: usize = 11;
+}
+
+/// Number of rigid-body states.
+pub const RIGID_BODY_STATES: usize = 12;
+
+/// The nine constants of the moment equations (Stevens & Lewis eq. 2.5-19 / Table 2.5-1):
+/// `ṗ = (c1 r + c2 p + c4 h) q + c3 L + c4 N`, `q̇ = (c5 p − c7 h) r − c6 (p² − r²) + c7 M`,
+/// `ṙ = (c8 p − c2 r + c9 h) q + c4 L + c9 N`.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct InertiaConstants {
+    /// `c1 … c9` (index 0 = c1).
+    pub c: [f64; 9],
+}
+
+impl InertiaConstants {
+    /// The exact constants from the inertia matrix
+    /// `J = [[Jx, 0, −Jxz], [0, Jy, 0], [−Jxz, 0, Jz]]`, with `Γ = Jx Jz − Jxz²`.
+    pub fn from_inertia(jx: f64, jy: f64, jz: f64, jxz: f64) -> Self {
+        let gam = jx * jz - jxz * jxz;
+        InertiaConstants {
+            c: [
+                ((jy - jz) * jz - jxz * jxz) / gam,
+                (jx - jy + jz) * jxz / gam,
+                jz / gam,
+                jxz / gam,
+                (jz - jx) / jy,
+                jxz / jy,
+                1.0 / jy,
+                (jx * (jx - jy) + jxz * jxz) / gam,
+                jx / gam,
+            ],
+        }
+    }
+}
+
+/// Mass properties and gravity for the flat-Earth equations.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct MassProperties {
+    /// 1 / mass, 1/slug.
+    pub inv_mass_per_slug: f64,
+    /// Gravitational acceleration, ft/s².
+    pub g_fps2: f64,
+    /// Moment-equation constants.
+    pub inertia: InertiaConstants,
+    /// Angular momentum of spinning rotors along body x, slug·ft²/s.
+    pub hx_slug_ft2_ps: f64,
+}
+
+/// Forces (excluding gravity) and moments about the c.g., body axes.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct ForcesMoments {
+    /// Body x force, lbf.
+    pub fx_lbf: f64,
+    /// Body y force, lbf.
+    pub fy_lbf: f64,
+    /// Body z force, lbf.
+    pub fz_lbf: f64,
+    /// Rolling moment, ft·lbf.
+    pub l_ftlbf: f64,
+    /// Pitching moment, ft·lbf.
+    pub m_ftlbf: f64,
+    /// Yawing moment, ft·lbf.
+    pub n_ftlbf: f64,
+}
+
+/// Rates of the rigid-body states plus the specific force (what an accelerometer at the
+/// c.g. measures), body axes, ft/s².
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct RigidBodyRates {
+    /// Derivatives of the 12 rigid-body states, in [`idx`] order.
+    pub xdot: [f64; RIGID_BODY_STATES],
+    /// Specific force along body x, ft/s².
+    pub ax_fps2: f64,
+    /// Specific force along body y, ft/s².
+    pub ay_fps2: f64,
+    /// Specific force along body z, ft/s².
+    pub az_fps2: f64,
+}
+
+/// The flat-Earth equations of motion, transcribed from the book's subroutine F
+/// (force equations in body axes, converted to VT, α, β rates; Euler kinematics;
+/// navigation with altitude positive up).
+///
+/// `x` holds at least the 12 rigid-body states in [`idx`] order. The caller guarantees
+/// `VT > 0`, `|β| < 90°` and `|θ| < 90°`.
+#[inline]
+pub fn flat_earth(x: &[f64], fm: &ForcesMoments, mp: &MassProperties) -> RigidBodyRates {
+    let vt = x[idx::VT];
+    let (sa, ca) = x[idx::ALPHA].sin_cos();
+    let (sb, cbta) = x[idx::BETA].sin_cos();
+    let (sph, cph) = x[idx::PHI].sin_cos();
+    let (sth, cth) = x[idx::THETA].sin_cos();
+    let (spsi, cpsi) = x[idx::PSI].sin_cos();
+    let (p, q, r) = (x[idx::P], x[idx::Q], x[idx::R]);
+    let g = mp.g_fps2;
+    let rm = mp.inv_mass_per_slug;
+
+    let u = vt * ca * cbta;
+    let v = vt * sb;
+    let w = vt * sa * cbta;
+
+    let ax = rm * fm.fx_lbf;
+    let ay = rm * fm.fy_lbf;
+    let az = rm * fm.fz_lbf;
+    let gcth = g * cth;
+    let qsph = q * sph;
+    let udot = r * v - q * w - g * sth + ax;
+    let vdot = p * w - r * u + gcth * sph + ay;
+    let wdot = q * u - p * v + gcth * cph + az;
+    let dum = u * u + w * w;
+
+    let mut xd = [0.0; RIGID_BODY_STATES];
+    xd[idx::VT] = (u * udot + v * vdot + w * wdot) / vt;
+    xd[idx::ALPHA] = (u * wdot - w * udot) / dum;
+    xd[idx::BETA] = (vt * vdot - v * xd[idx::VT]) * cbta / dum;
+
+    // Euler-angle kinematics (eq. 1.4-4).
+    xd[idx::PHI] = p + (sth / cth) * (qsph + r * cph);
+    xd[idx::THETA] = q * cph - r * sph;
+    xd[idx::PSI] = (qsph + r * cph) / cth;
+
+    // Moment equations with the c1..c9 constants (eq. 2.5-19), engine momentum hx.
+    let c = &mp.inertia.c;
+    let hx = mp.hx_slug_ft2_ps;
+    xd[idx::P] = (c[1] * p + c[0] * r + c[3] * hx) * q + c[2] * fm.l_ftlbf + c[3] * fm.n_ftlbf;
+    xd[idx::Q] = (c[4] * p - c[6] * hx) * r + c[5] * (r * r - p * p) + c[6] * fm.m_ftlbf;
+    xd[idx::R] = (c[7] * p - c[1] * r + c[8] * hx) * q + c[3] * fm.l_ftlbf + c[8] * fm.n_ftlbf;
+
+    // Navigation: body velocity rotated to NED; altitude rate positive up.
+    let t1 = sph * cpsi;
+    let t2 = cph * sth;
+    let t3 = sph * spsi;
+    let s1 = cth * cpsi;
+    let s2 = cth * spsi;
+    let s3 = t1 * sth - cph * spsi;
+    let s4 = t3 * sth + cph * cpsi;
+    let s5 = sph * cth;
+    let s6 = t2 * cpsi + t3;
+    let s7 = t2 * spsi - t1;
+    let s8 = cph * cth;
+    xd[idx::NORTH] = u * s1 + v * s3 + w * s6;
+    xd[idx::EAST] = u * s2 + v * s4 + w * s7;
+    xd[idx::ALT] = u * sth - v * s5 - w * s8;
+
+    RigidBodyRates {
+        xdot: xd,
+        ax_fps2: ax,
+        ay_fps2: ay,
+        az_fps2: az,
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn exact_constants_match_reference_values() {
+        // Stevens & Lewis F-16 inertia; reference values from the verified data set.
+        let c = InertiaConstants::from_inertia(9496.0, 55814.0, 63100.0, 982.0).c;
+        let reference = [
+            -0.7701191867501533,
+            0.027547655172561816,
+            0.00010547724864439002,
+            1.6415001294578605e-06,
+            0.9604041996631669,
+            0.01759415200487333,
+            1.7916651736123554e-05,
+            -0.7336124913252067,
+            1.5873406547181105e-05,
+        ];
+        for (a, b) in c.iter().zip(reference) {
+            assert!((a - b).abs() <= 1e-15 * b.abs(), "{a} vs {b}");
+        }
+    }
+}

@@ -1,0 +1,430 @@
+//! Time simulation: one aircraft, its state and controls, stepped by `dt` with internal
+//! sub-steps, reporting envelope exits and ground contact as events.
+//!
+//! **Default policy** ([`SimConfig::default`]): RK4 with internal steps of at most 0.01 s;
+//! leaving the data envelope is *reported* (an [`EventKind::EnvelopeExit`] event, flight goes
+//! on with the tables extrapolated); ground contact (altitude < 0) *ends* the flight. A step
+//! that fails (model error, non-finite state) returns an error and leaves the simulation as
+//! it was before the step.
+
+use core::fmt;
+
+use crate::aircraft::{Aircraft, Derivatives};
+use crate::error::{ModelError, SimError};
+use crate::integrators::{
+    euler_step, rk2_step, rk45_integrate, rk4_step, AdaptiveError, Integrator,
+};
+use crate::vector::StateVector;
+
+/// What to do when the aircraft leaves its data envelope.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum EnvelopePolicy {
+    /// Record an event and keep flying (the tables extrapolate linearly).
+    #[default]
+    Report,
+    /// Record an event and end the flight.
+    Stop,
+}
+
+/// Simulation settings.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct SimConfig {
+    /// Integration method.
+    pub integrator: Integrator,
+    /// Largest internal step, s: `step(dt)` takes `ceil(dt / max_step_s)` equal sub-steps
+    /// (for RK45, the initial step guess).
+    pub max_step_s: f64,
+    /// Envelope-exit policy.
+    pub envelope_policy: EnvelopePolicy,
+    /// End the flight when the altitude becomes negative.
+    pub stop_on_ground: bool,
+}
+
+impl Default for SimConfig {
+    fn default() -> Self {
+        SimConfig {
+            integrator: Integrator::Rk4,
+            max_step_s: 0.01,
+            envelope_policy: EnvelopePolicy::Report,
+            stop_on_ground: true,
+        }
+    }
+}
+
+/// What happened.
+#[derive(Debug, Clone, PartialEq)]
+#[non_exhaustive]
+pub enum EventKind {
+    /// A variable left its data-envelope range.
+    EnvelopeExit {
+        /// Variable name.
+        name: &'static str,
+        /// Its value.
+        value: f64,
+        /// Range lower limit.
+        min: f64,
+        /// Range upper limit.
+        max: f64,
+    },
+    /// A variable came back inside its range.
+    EnvelopeReentry {
+        /// Variable name.
+        name: &'static str,
+        /// Its value.
+        value: f64,
+    },
+    /// The altitude became negative.
+    GroundContact {
+        /// Altitude at the end of the step, ft.
+        alt_ft: f64,
+    },
+}
+
+/// An event with its time.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Event {
+    /// Simulation time at the end of the step in which it happened, s.
+    pub t_s: f64,
+    /// What happened.
+    pub kind: EventKind,
+}
+
+impl fmt::Display for Event {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match &self.kind {
+            EventKind::EnvelopeExit {
+                name,
+                value,
+                min,
+                max,
+            } => write!(
+                f,
+                "t = {:.3} s: left the data envelope: {name} = {value:.6} outside [{min:.6}, {max:.6}]",
+                self.t_s
+            ),
+            EventKind::EnvelopeReentry { name, value } => write!(
+                f,
+                "t = {:.3} s: back inside the data envelope: {name} = {value:.6}",
+                self.t_s
+            ),
+            EventKind::GroundContact { alt_ft } => {
+                write!(f, "t = {:.3} s: ground contact (alt_ft = {alt_ft:.3})", self.t_s)
+            }
+        }
+    }
+}
+
+/// Whether the flight goes on after a step.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum StepStatus {
+    /// The flight continues.
+    Running,
+    /// The flight ended in this step (see [`Simulation::end_event`]).
+    Ended,
+}
+
+/// A running simulation: plain data (`Clone`), so saving and restoring it is a copy.
+#[derive(Debug, Clone)]
+pub struct Simulation<A: Aircraft> {
+    aircraft: A,
+    state: A::State,
+    controls: A::Controls,
+    config: SimConfig,
+    t0_s: f64,
+    // Time is base_t_s + base_steps * last_dt_s: exact multiples of dt, never accumulated.
+    base_t_s: f64,
+    base_steps: u64,
+    last_dt_s: f64,
+    outside: u64,
+    events: Vec<Event>,
+    end: Option<Event>,
+    rk45_h_s: f64,
+}
+
+impl<A: Aircraft> Simulation<A> {
+    /// A simulation starting at `t0_s` from `state` with `controls` held until changed.
+    ///
+    /// Fails if the model cannot be evaluated at the initial point or the configuration is
+    /// invalid.
+    pub fn new(
+        aircraft: A,
+        state: A::State,
+        controls: A::Controls,
+        t0_s: f64,
+        config: SimConfig,
+    ) -> Result<Simulation<A>, SimError> {
+        if !(config.max_step_s.is_finite() && config.max_step_s > 0.0) {
+            return Err(SimError::InvalidStep {
+                name: "max_step_s",
+                value: config.max_step_s,
+            });
+        }
+        if !t0_s.is_finite() {
+            return Err(SimError::InvalidStep {
+                name: "t0_s",
+                value: t0_s,
+            });
+        }
+        if let Integrator::Rk45 { rtol, atol } = config.integrator {
+            for (name, v) in [("rtol", rtol), ("atol", atol)] {
+                if !(v.is_finite() && v > 0.0) {
+                    return Err(SimError::InvalidStep { name, value: v });
+                }
+            }
+        }
+        aircraft
+            .derivatives(&state, &controls)
+            .map_err(|source| SimError::Model { t_s: t0_s, source })?;
+        let mut sim = Simulation {
+            aircraft,
+            state,
+            controls,
+            config,
+            t0_s,
+            base_t_s: t0_s,
+            base_steps: 0,
+            last_dt_s: 0.0,
+            outside: 0,
+            events: Vec::new(),
+            end: None,
+            rk45_h_s: config.max_step_s,
+        };
+        sim.check_envelope();
+        Ok(sim)
+    }
+
+    /// Simulation time, s.
+    pub fn time_s(&self) -> f64 {
+        self.base_t_s + self.base_steps as f64 * self.last_dt_s
+    }
+
+    /// Start time, s.
+    pub fn t0_s(&self) -> f64 {
+        self.t0_s
+    }
+
+    /// Current state.
+    pub fn state(&self) -> &A::State {
+        &self.state
+    }
+
+    /// Current controls.
+    pub fn controls(&self) -> &A::Controls {
+        &self.controls
+    }
+
+    /// The aircraft.
+    pub fn aircraft(&self) -> &A {
+        &self.aircraft
+    }
+
+    /// The settings.
+    pub fn config(&self) -> &SimConfig {
+        &self.config
+    }
+
+    /// All events so far, in order.
+    pub fn events(&self) -> &[Event] {
+        &self.events
+    }
+
+    /// The event that ended the flight, if it has ended.
+    pub fn end_event(&self) -> Option<&Event> {
+        self.end.as_ref()
+    }
+
+    /// Derivatives and outputs at the current state and controls.
+    pub fn derivatives(&self) -> Result<Derivatives<A::State, A::Outputs>, ModelError> {
+        self.aircraft.derivatives(&self.state, &self.controls)
+    }
+
+    /// Set the controls (held until changed). Non-finite values are rejected and the old
+    /// controls kept.
+    pub fn set_controls(&mut self, controls: A::Controls) -> Result<(), ModelError> {
+        if let Some(i) = controls.first_non_finite() {
+            return Err(ModelError::NonFinite {
+                kind: "control",
+                name: self.aircraft.control_info()[i].name,
+                value: controls.as_slice()[i],
+            });
+        }
+        self.controls = controls;
+        Ok(())
+    }
+
+    /// Replace the state (e.g. a reset); the model must be evaluable there, else the old
+    /// state is kept. Clears the end of flight.
+    pub fn set_state(&mut self, state: A::State) -> Result<(), ModelError> {
+        self.aircraft.derivatives(&state, &self.controls)?;
+        self.state = state;
+        self.end = None;
+        self.outside = 0;
+        self.check_envelope();
+        Ok(())
+    }
+
+    /// Advance by `dt_s` (> 0) with internal sub-steps. On error the simulation is unchanged.
+    pub fn step(&mut self, dt_s: f64) -> Result<StepStatus, SimError> {
+        if !(dt_s.is_finite() && dt_s > 0.0) {
+            return Err(SimError::InvalidStep {
+                name: "dt_s",
+                value: dt_s,
+            });
+        }
+        if let Some(end) = &self.end {
+            return Err(SimError::Ended {
+                t_s: end.t_s,
+                reason: end.to_string(),
+            });
+        }
+        let t_s = self.time_s();
+        let ac = &self.aircraft;
+        let u = self.controls;
+        let f = |x: &A::State| ac.derivatives(x, &u).map(|d| d.state_dot);
+        let model_err = |source| SimError::Model { t_s, source };
+        let mut rk45_h = self.rk45_h_s;
+        let new_state = match self.config.integrator {
+            Integrator::Rk45 { rtol, atol } => {
+                let out = rk45_integrate(f, &self.state, dt_s, rk45_h, rtol, atol).map_err(
+                    |e| match e {
+                        AdaptiveError::Rhs(source) => model_err(source),
+                        AdaptiveError::StepSizeTooSmall { t_s: dt, h_s } => {
+                            SimError::StepSizeTooSmall { t_s: t_s + dt, h_s }
+                        }
+                    },
+                )?;
+                rk45_h = out.next_h_s;
+                out.x
+            }
+            method => {
+                // Tolerate a few ulps of jitter in dt (FMI masters produce it).
+                let n = ((dt_s / self.config.max_step_s) * (1.0 - 1e-9))
+                    .ceil()
+                    .max(1.0) as u64;
+                let h = dt_s / n as f64;
+                let mut x = self.state;
+                let mut f = f;
+                for _ in 0..n {
+                    x = match method {
+                        Integrator::Euler => euler_step(&mut f, &x, h),
+                        Integrator::Rk2 => rk2_step(&mut f, &x, h),
+                        _ => rk4_step(&mut f, &x, h),
+                    }
+                    .map_err(model_err)?;
+                    if let Some(i) = x.first_non_finite() {
+                        return Err(SimError::NonFiniteState {
+                            t_s,
+                            name: self.aircraft.state_info()[i].name,
+                        });
+                    }
+                }
+                x
+            }
+        };
+        if let Some(i) = new_state.first_non_finite() {
+            return Err(SimError::NonFiniteState {
+                t_s,
+                name: self.aircraft.state_info()[i].name,
+            });
+        }
+        // Commit.
+        self.state = new_state;
+        self.rk45_h_s = rk45_h;
+        if dt_s == self.last_dt_s {
+            self.base_steps += 1;
+        } else {
+            self.base_t_s = t_s;
+            self.base_steps = 1;
+            self.last_dt_s = dt_s;
+        }
+        self.check_envelope();
+        let alt = self.state.as_slice()[self.aircraft.altitude_index()];
+        if self.end.is_none() && self.config.stop_on_ground && alt < 0.0 {
+            let ev = Event {
+                t_s: self.time_s(),
+                kind: EventKind::GroundContact { alt_ft: alt },
+            };
+            self.events.push(ev.clone());
+            self.end = Some(ev);
+        }
+        Ok(if self.end.is_some() {
+            StepStatus::Ended
+        } else {
+            StepStatus::Running
+        })
+    }
+
+    /// Fly for `duration_s` in steps of `dt_s`, asking `controls_at(t_s, &sim)` for the
+    /// controls before each step and calling `observe(&sim)` after it (and once at the
+    /// start). Stops early when the flight ends. Returns the number of steps taken.
+    pub fn run(
+        &mut self,
+        duration_s: f64,
+        dt_s: f64,
+        mut controls_at: impl FnMut(f64, &Self) -> A::Controls,
+        mut observe: impl FnMut(&Self),
+    ) -> Result<u64, SimError> {
+        if !(duration_s.is_finite() && duration_s >= 0.0) {
+            return Err(SimError::InvalidStep {
+                name: "duration_s",
+                value: duration_s,
+            });
+        }
+        if !(dt_s.is_finite() && dt_s > 0.0) {
+            return Err(SimError::InvalidStep {
+                name: "dt_s",
+                value: dt_s,
+            });
+        }
+        let n = (duration_s / dt_s - 1e-9).ceil().max(0.0) as u64;
+        observe(self);
+        for k in 0..n {
+            let u = controls_at(self.time_s(), self);
+            self.set_controls(u).map_err(|source| SimError::Model {
+                t_s: self.time_s(),
+                source,
+            })?;
+            let status = self.step(dt_s)?;
+            observe(self);
+            if status == StepStatus::Ended {
+                return Ok(k + 1);
+            }
+        }
+        Ok(n)
+    }
+
+    fn check_envelope(&mut self) {
+        let t_s = self.time_s();
+        for (i, lim) in self.aircraft.envelope().iter().enumerate().take(64) {
+            let value = lim.value(&self.state, &self.controls);
+            let bit = 1u64 << i;
+            let was_outside = self.outside & bit != 0;
+            let inside = lim.contains(value);
+            if !inside && !was_outside {
+                self.outside |= bit;
+                let ev = Event {
+                    t_s,
+                    kind: EventKind::EnvelopeExit {
+                        name: lim.name,
+                        value,
+                        min: lim.min,
+                        max: lim.max,
+                    },
+                };
+                if self.config.envelope_policy == EnvelopePolicy::Stop && self.end.is_none() {
+                    self.end = Some(ev.clone());
+                }
+                self.events.push(ev);
+            } else if inside && was_outside {
+                self.outside &= !bit;
+                self.events.push(Event {
+                    t_s,
+                    kind: EventKind::EnvelopeReentry {
+                        name: lim.name,
+                        value,
+                    },
+                });
+            }
+        }
+    }
+}

@@ -1,0 +1,283 @@
+//! Lookup tables: piecewise-linear interpolation with linear extrapolation on every axis.
+//!
+//! This is the book's table rule (Stevens & Lewis, App. A, functions CX, CM, CL, ..., THRUST):
+//! locate the segment that holds the argument, clamping the segment index to the end
+//! segments, and interpolate linearly within it — so beyond the end breakpoints the end
+//! segment is extended linearly (the book's `|DA|` may exceed 1). One [`Table`] type serves
+//! 1-D and 2-D data. Breakpoints may be non-uniform; uniformly spaced axes (all of the
+//! book's) take a division instead of a search.
+
+use crate::error::DataError;
+
+/// One interpolation axis: strictly increasing breakpoints.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Axis {
+    breakpoints: Vec<f64>,
+    /// `Some(step)` when the breakpoints are uniformly spaced (exactly, as written).
+    uniform_step: Option<f64>,
+}
+
+/// Where an argument falls on an [`Axis`]: the segment `[i, i+1]` and the fraction `f`
+/// along it (`f < 0` or `f > 1` when extrapolating).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Position {
+    /// Index of the segment's lower breakpoint, `0 ..= len-2`.
+    pub index: usize,
+    /// Fraction along the segment.
+    pub frac: f64,
+}
+
+impl Axis {
+    /// An axis from breakpoints; they must be finite, strictly increasing, at least two.
+    pub fn new(breakpoints: Vec<f64>) -> Result<Self, String> {
+        if breakpoints.len() < 2 {
+            return Err(format!(
+                "needs at least 2 breakpoints, has {}",
+                breakpoints.len()
+            ));
+        }
+        if let Some(i) = breakpoints.iter().position(|b| !b.is_finite()) {
+            return Err(format!("breakpoint {i} is not finite ({})", breakpoints[i]));
+        }
+        if let Some(i) = breakpoints.windows(2).position(|w| w[1] <= w[0]) {
+            return Err(format!(
+                "breakpoints must be strictly increasing: [{i}] = {} is followed by {}",
+                breakpoints[i],
+                breakpoints[i + 1]
+            ));
+        }
+        let step = breakpoints[1] - breakpoints[0];
+        let uniform = breakpoints
+            .iter()
+            .enumerate()
+            .all(|(i, b)| *b == breakpoints[0] + step * i as f64);
+        Ok(Axis {
+            uniform_step: uniform.then_some(step),
+            breakpoints,
+        })
+    }
+
+    /// The breakpoints.
+    pub fn breakpoints(&self) -> &[f64] {
+        &self.breakpoints
+    }
+
+    /// Number of breakpoints.
+    pub fn len(&self) -> usize {
+        self.breakpoints.len()
+    }
+
+    /// Always false: an axis has at least two breakpoints.
+    pub fn is_empty(&self) -> bool {
+        false
+    }
+
+    /// Locate `x`: segment index clamped to the end segments, fraction unclamped.
+    #[inline]
+    pub fn locate(&self, x: f64) -> Position {
+        let bp = &self.breakpoints;
+        let last = bp.len() - 2;
+        let index = match self.uniform_step {
+            Some(step) => {
+                // Division (not multiplication by 1/step) keeps breakpoints exact: at a
+                // breakpoint (x - x0)/step is an exact integer.
+                let s = ((x - bp[0]) / step).floor();
+                if s <= 0.0 {
+                    0
+                } else if s >= last as f64 {
+                    last
+                } else {
+                    s as usize
+                }
+            }
+            None => bp[1..=last].partition_point(|b| *b <= x),
+        };
+        let frac = (x - bp[index]) / (bp[index + 1] - bp[index]);
+        Position { index, frac }
+    }
+}
+
+/// A 1-D or 2-D table of values over [`Axis`] breakpoints.
+///
+/// A 2-D table's values are row-major: `value(row, col)` with rows along the first axis.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Table {
+    rows: Option<Axis>,
+    cols: Axis,
+    values: Vec<f64>,
+}
+
+impl Table {
+    /// A 1-D table over `cols`.
+    pub fn new_1d(cols: Axis, values: Vec<f64>) -> Result<Self, String> {
+        if values.len() != cols.len() {
+            return Err(format!(
+                "has {} values, its axis has {} breakpoints",
+                values.len(),
+                cols.len()
+            ));
+        }
+        check_finite(&values, None)?;
+        Ok(Table {
+            rows: None,
+            cols,
+            values,
+        })
+    }
+
+    /// A 2-D table: `values[i][j]` at `rows[i]`, `cols[j]`.
+    pub fn new_2d(rows: Axis, cols: Axis, values: &[Vec<f64>]) -> Result<Self, String> {
+        if values.len() != rows.len() {
+            return Err(format!(
+                "has {} rows, its row axis has {} breakpoints",
+                values.len(),
+                rows.len()
+            ));
+        }
+        if let Some((i, r)) = values
+            .iter()
+            .enumerate()
+            .find(|(_, r)| r.len() != cols.len())
+        {
+            return Err(format!(
+                "row {i} has {} values, its column axis has {} breakpoints",
+                r.len(),
+                cols.len()
+            ));
+        }
+        let flat: Vec<f64> = values.iter().flatten().copied().collect();
+        check_finite(&flat, Some(cols.len()))?;
+        Ok(Table {
+            rows: Some(rows),
+            cols,
+            values: flat,
+        })
+    }
+
+    /// The row axis (2-D tables only).
+    pub fn rows(&self) -> Option<&Axis> {
+        self.rows.as_ref()
+    }
+
+    /// The column axis (the only axis of a 1-D table).
+    pub fn cols(&self) -> &Axis {
+        &self.cols
+    }
+
+    /// The stored value at grid point `(row, col)` (`row` = 0 for 1-D tables).
+    pub fn value(&self, row: usize, col: usize) -> f64 {
+        self.values[row * self.cols.len() + col]
+    }
+
+    /// Mutable access to a stored value (used to apply documented data corrections).
+    pub(crate) fn value_mut(&mut self, row: usize, col: usize) -> Option<&mut f64> {
+        let n = self.cols.len();
+        if col >= n {
+            return None;
+        }
+        self.values.get_mut(row * n + col)
+    }
+
+    /// Interpolate a 1-D table at `x`.
+    #[inline]
+    pub fn eval_1d(&self, x: f64) -> f64 {
+        self.at_1d(self.cols.locate(x))
+    }
+
+    /// Interpolate a 2-D table at `(row_x, col_x)`.
+    #[inline]
+    pub fn eval_2d(&self, row_x: f64, col_x: f64) -> f64 {
+        let rows = self.rows.as_ref().expect("eval_2d on a 1-D table");
+        self.at_2d(rows.locate(row_x), self.cols.locate(col_x))
+    }
+
+    /// Interpolate a 1-D table at a position located on an axis equal to its own.
+    #[inline]
+    pub fn at_1d(&self, c: Position) -> f64 {
+        let a = self.values[c.index];
+        let b = self.values[c.index + 1];
+        a + c.frac * (b - a)
+    }
+
+    /// Interpolate a 2-D table at positions located on axes equal to its own.
+    #[inline]
+    pub fn at_2d(&self, r: Position, c: Position) -> f64 {
+        let n = self.cols.len();
+        let lo = r.index * n + c.index;
+        let hi = lo + n;
+        let v0 = self.values[lo] + c.frac * (self.values[lo + 1] - self.values[lo]);
+        let v1 = self.values[hi] + c.frac * (self.values[hi + 1] - self.values[hi]);
+        v0 + r.frac * (v1 - v0)
+    }
+}
+
+fn check_finite(values: &[f64], ncols: Option<usize>) -> Result<(), String> {
+    match values.iter().position(|v| !v.is_finite()) {
+        None => Ok(()),
+        Some(k) => Err(match ncols {
+            Some(n) => format!("value [{}][{}] is not finite ({})", k / n, k % n, values[k]),
+            None => format!("value [{k}] is not finite ({})", values[k]),
+        }),
+    }
+}
+
+/// Convert a table-construction message into a [`DataError`] naming the table.
+pub(crate) fn table_error(table: &str, problem: String) -> DataError {
+    DataError::Shape {
+        table: table.to_string(),
+        problem,
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn axis(b: &[f64]) -> Axis {
+        Axis::new(b.to_vec()).unwrap()
+    }
+
+    #[test]
+    fn uniform_and_search_locate_agree() {
+        let u = axis(&[-10.0, -5.0, 0.0, 5.0, 10.0]);
+        let n = axis(&[-10.0, -5.0, 0.0, 5.0, 10.000000001]);
+        assert!(u.uniform_step.is_some() && n.uniform_step.is_none());
+        for x in [-30.0, -10.0, -7.5, -5.0, 0.0, 2.5, 5.0, 9.0, 10.0, 40.0] {
+            let (a, b) = (u.locate(x), n.locate(x));
+            assert_eq!(a.index, b.index, "x = {x}");
+            assert!((a.frac - b.frac).abs() < 1e-9, "x = {x}");
+        }
+        assert_eq!(
+            u.locate(-30.0),
+            Position {
+                index: 0,
+                frac: -4.0
+            }
+        );
+        assert_eq!(
+            u.locate(40.0),
+            Position {
+                index: 3,
+                frac: 7.0
+            }
+        );
+    }
+
+    #[test]
+    fn rejects_bad_axes_and_shapes() {
+        assert!(Axis::new(vec![1.0]).is_err());
+        assert!(Axis::new(vec![0.0, 1.0, 1.0])
+            .unwrap_err()
+            .contains("strictly"));
+        assert!(Axis::new(vec![0.0, f64::NAN]).is_err());
+        let a = axis(&[0.0, 1.0]);
+        assert!(Table::new_1d(a.clone(), vec![1.0]).is_err());
+        let e = Table::new_2d(
+            a.clone(),
+            a.clone(),
+            &[vec![1.0, 2.0], vec![3.0, f64::INFINITY]],
+        )
+        .unwrap_err();
+        assert!(e.contains("[1][1]"), "{e}");
+    }
+}
