@@ -87,6 +87,10 @@ pub trait Aircraft: Clone + Send + Sync + core::fmt::Debug {
     fn envelope(&self) -> &[EnvelopeLimit];
     /// Index of the altitude state (positive up, ft), used for ground contact.
     fn altitude_index(&self) -> usize;
+    /// Decoupled sub-models for linear analysis (e.g. longitudinal and lateral).
+    fn partitions(&self) -> &'static [crate::linearize::Partition] {
+        &[]
+    }
 
     /// State derivative and outputs at `(x, u)`: the one function that trim, linearization,
     /// simulation and every face call.

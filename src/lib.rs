@@ -27,12 +27,19 @@ pub mod error;
 pub mod f16_model;
 pub mod free_body;
 pub mod integrators;
+pub mod linearize;
+pub mod modes;
+#[cfg(feature = "rerun")]
+pub mod recording;
 pub mod rigid_body;
 pub mod schedule;
 pub mod simulation;
+pub mod solve;
 pub mod table;
 pub mod trajectory;
+pub mod transfer;
 pub mod transport;
+pub mod trim;
 pub mod vector;
 
 pub use aircraft::{Aircraft, Derivatives, EnvelopeLimit, VarInfo, VarKind};
@@ -42,4 +49,5 @@ pub use integrators::Integrator;
 pub use simulation::{EnvelopePolicy, Event, EventKind, SimConfig, Simulation, StepStatus};
 pub use trajectory::Trajectory;
 pub use transport::{Transport, TransportConfig};
+pub use trim::{trim, trim_from, Trim, TrimError, TrimKind, TrimOptions, TrimPoint, TrimTarget};
 pub use vector::StateVector;

@@ -3,7 +3,10 @@
 //!
 //! **Default policy** ([`SimConfig::default`]): RK4 with internal steps of at most 0.01 s;
 //! leaving the data envelope is *reported* (an [`EventKind::EnvelopeExit`] event, flight goes
-//! on with the tables extrapolated); ground contact (altitude < 0) *ends* the flight. A step
+//! on with the tables extrapolated); ground contact (altitude below
+//! [`SimConfig::ground_alt_ft`], default −1 000 ft) *ends* the flight. The ground sits below
+//! sea level by default so that the book's sea-level conditions (h = 0) can be flown and
+//! perturbed; set it to 0 for terrain at sea level. A step
 //! that fails (model error, non-finite state) returns an error and leaves the simulation as
 //! it was before the step.
 
@@ -15,6 +18,9 @@ use crate::integrators::{
     euler_step, rk2_step, rk45_integrate, rk4_step, AdaptiveError, Integrator,
 };
 use crate::vector::StateVector;
+
+/// Default ground elevation, ft (see the module documentation).
+pub const DEFAULT_GROUND_ALT_FT: f64 = -1000.0;
 
 /// What to do when the aircraft leaves its data envelope.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
@@ -36,8 +42,9 @@ pub struct SimConfig {
     pub max_step_s: f64,
     /// Envelope-exit policy.
     pub envelope_policy: EnvelopePolicy,
-    /// End the flight when the altitude becomes negative.
-    pub stop_on_ground: bool,
+    /// Ground elevation, ft: the flight ends when the altitude falls below it (`None`: no
+    /// ground).
+    pub ground_alt_ft: Option<f64>,
 }
 
 impl Default for SimConfig {
@@ -46,7 +53,7 @@ impl Default for SimConfig {
             integrator: Integrator::Rk4,
             max_step_s: 0.01,
             envelope_policy: EnvelopePolicy::Report,
-            stop_on_ground: true,
+            ground_alt_ft: Some(DEFAULT_GROUND_ALT_FT),
         }
     }
 }
@@ -73,7 +80,7 @@ pub enum EventKind {
         /// Its value.
         value: f64,
     },
-    /// The altitude became negative.
+    /// The altitude fell below the ground elevation.
     GroundContact {
         /// Altitude at the end of the step, ft.
         alt_ft: f64,
@@ -157,6 +164,12 @@ impl<A: Aircraft> Simulation<A> {
             return Err(SimError::InvalidStep {
                 name: "max_step_s",
                 value: config.max_step_s,
+            });
+        }
+        if config.ground_alt_ft.is_some_and(|g| !g.is_finite()) {
+            return Err(SimError::InvalidStep {
+                name: "ground_alt_ft",
+                value: config.ground_alt_ft.unwrap_or(f64::NAN),
             });
         }
         if !t0_s.is_finite() {
@@ -339,7 +352,7 @@ impl<A: Aircraft> Simulation<A> {
         }
         self.check_envelope();
         let alt = self.state.as_slice()[self.aircraft.altitude_index()];
-        if self.end.is_none() && self.config.stop_on_ground && alt < 0.0 {
+        if self.end.is_none() && self.config.ground_alt_ft.is_some_and(|g| alt < g) {
             let ev = Event {
                 t_s: self.time_s(),
                 kind: EventKind::GroundContact { alt_ft: alt },

@@ -204,9 +204,10 @@ impl Table {
     pub fn at_2d(&self, r: Position, c: Position) -> f64 {
         let n = self.cols.len();
         let lo = r.index * n + c.index;
-        let hi = lo + n;
-        let v0 = self.values[lo] + c.frac * (self.values[lo + 1] - self.values[lo]);
-        let v1 = self.values[hi] + c.frac * (self.values[hi + 1] - self.values[hi]);
+        // One bounds check for the four corners.
+        let cell = &self.values[lo..lo + n + 2];
+        let v0 = cell[0] + c.frac * (cell[1] - cell[0]);
+        let v1 = cell[n] + c.frac * (cell[n + 1] - cell[n]);
         v0 + r.frac * (v1 - v0)
     }
 }

@@ -286,6 +286,9 @@ impl Aircraft for F16 {
     fn altitude_index(&self) -> usize {
         idx::ALT
     }
+    fn partitions(&self) -> &'static [crate::linearize::Partition] {
+        &crate::linearize::F16_PARTITIONS
+    }
 
     /// Subroutine F of the book, in the order of its listing.
     fn derivatives(

@@ -190,6 +190,9 @@ impl Aircraft for Transport {
     fn altitude_index(&self) -> usize {
         idx::ALT
     }
+    fn partitions(&self) -> &'static [crate::linearize::Partition] {
+        &crate::linearize::TRANSPORT_PARTITIONS
+    }
 
     /// Subroutine TRANSP of the book, line by line.
     fn derivatives(

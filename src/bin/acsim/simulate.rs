@@ -1,0 +1,255 @@
+//! `acsim simulate`: fly the aircraft, optionally following a control schedule, and write
+//! the trajectory as CSV.
+
+use std::path::PathBuf;
+use std::time::{Duration, Instant};
+
+use acsim::schedule::ControlSchedule;
+use acsim::{Aircraft, EnvelopePolicy, Integrator, SimConfig, Simulation, StateVector, Trajectory};
+use clap::{Args, ValueEnum};
+
+use crate::choice::{parse_vector, AircraftArgs, WithAircraft};
+use crate::error::CliError;
+use crate::trim_cmd::TrimConditionArgs;
+
+/// Integration method.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum IntegratorArg {
+    /// Forward Euler.
+    Euler,
+    /// Heun (2nd order).
+    Rk2,
+    /// Classical Runge-Kutta (4th order).
+    Rk4,
+    /// Adaptive Dormand-Prince 5(4).
+    Rk45,
+}
+
+/// Envelope-exit policy.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum EnvelopeArg {
+    /// Report and keep flying.
+    Report,
+    /// Report and end the flight.
+    Stop,
+}
+
+/// Fly a time simulation and write the trajectory.
+#[derive(Debug, Clone, Args)]
+pub struct SimulateArgs {
+    #[command(flatten)]
+    pub aircraft: AircraftArgs,
+    /// Initial state, comma-separated, in the aircraft's state order (default: trim at the
+    /// condition given by --vt-fps, --alt-ft, ...).
+    #[arg(long, allow_hyphen_values = true)]
+    pub state: Option<String>,
+    /// Initial controls, comma-separated (default: the trim's).
+    #[arg(long, allow_hyphen_values = true)]
+    pub controls: Option<String>,
+    #[command(flatten)]
+    pub condition: TrimConditionArgs,
+    /// Flight duration, s.
+    #[arg(long, default_value_t = 10.0)]
+    pub duration_s: f64,
+    /// Step (and output) interval, s.
+    #[arg(long, default_value_t = 0.01)]
+    pub dt_s: f64,
+    /// Largest internal integration step, s (default: dt).
+    #[arg(long)]
+    pub max_step_s: Option<f64>,
+    /// Integration method.
+    #[arg(long, value_enum, default_value = "rk4")]
+    pub integrator: IntegratorArg,
+    /// Relative tolerance for rk45.
+    #[arg(long, default_value_t = 1e-8)]
+    pub rtol: f64,
+    /// Absolute tolerance for rk45.
+    #[arg(long, default_value_t = 1e-10)]
+    pub atol: f64,
+    /// Control schedule: CSV with header `t_s,<control names>`, zero-order hold.
+    #[arg(long, value_name = "CSV")]
+    pub schedule: Option<PathBuf>,
+    /// What to do on leaving the data envelope.
+    #[arg(long, value_enum, default_value = "report")]
+    pub envelope: EnvelopeArg,
+    /// Ground elevation, ft: the flight ends below it.
+    #[arg(long, default_value_t = acsim::simulation::DEFAULT_GROUND_ALT_FT, allow_hyphen_values = true)]
+    pub ground_alt_ft: f64,
+    /// Write the trajectory to this CSV file.
+    #[arg(long, value_name = "CSV")]
+    pub out: Option<PathBuf>,
+    /// No progress line.
+    #[arg(long)]
+    pub quiet: bool,
+}
+
+fn positive(arg: &str, v: f64) -> Result<f64, CliError> {
+    if v.is_finite() && v > 0.0 {
+        Ok(v)
+    } else {
+        Err(CliError::usage(
+            arg,
+            format!("must be a positive finite number, got {v}"),
+        ))
+    }
+}
+
+impl WithAircraft for &SimulateArgs {
+    type Output = String;
+
+    fn run<A: acsim::Trim>(self, a: A) -> Result<String, CliError> {
+        let (x0, mut u0, mut start) = match &self.state {
+            Some(s) => (
+                parse_vector("--state", s, a.state_info())?,
+                A::Controls::zeros(),
+                String::from("given state"),
+            ),
+            None => {
+                let p = self.condition.trim(&a)?;
+                let what = format!(
+                    "{} trim at {} ft/s, {} ft (residual {:.1e})",
+                    p.target.kind.name(),
+                    p.target.vt_fps,
+                    p.target.alt_ft,
+                    p.residual
+                );
+                (p.state, p.controls, what)
+            }
+        };
+        match &self.controls {
+            Some(c) => u0 = parse_vector("--controls", c, a.control_info())?,
+            None if self.state.is_some() => {
+                return Err(CliError::usage("--controls", "required with --state"));
+            }
+            None => {}
+        }
+        if self.state.is_none() && self.controls.is_some() {
+            start += " with the given controls";
+        }
+        let dt = positive("--dt-s", self.dt_s)?;
+        let duration = positive("--duration-s", self.duration_s)?;
+        let max_step = positive("--max-step-s", self.max_step_s.unwrap_or(dt))?;
+        let integrator = match self.integrator {
+            IntegratorArg::Euler => Integrator::Euler,
+            IntegratorArg::Rk2 => Integrator::Rk2,
+            IntegratorArg::Rk4 => Integrator::Rk4,
+            IntegratorArg::Rk45 => Integrator::Rk45 {
+                rtol: positive("--rtol", self.rtol)?,
+                atol: positive("--atol", self.atol)?,
+            },
+        };
+        let schedule = match &self.schedule {
+            None => None,
+            Some(p) => {
+                let text = std::fs::read_to_string(p).map_err(|e| {
+                    CliError::usage("--schedule", format!("cannot read {}: {e}", p.display()))
+                })?;
+                Some(
+                    ControlSchedule::parse_csv(&text, a.control_info())
+                        .map_err(|e| CliError::usage("--schedule", e.to_string()))?,
+                )
+            }
+        };
+        // Open the output before flying so a bad path fails fast.
+        let out_file = match &self.out {
+            None => None,
+            Some(p) => Some(std::fs::File::create(p).map_err(|e| {
+                CliError::usage("--out", format!("cannot create {}: {e}", p.display()))
+            })?),
+        };
+        let config = SimConfig {
+            integrator,
+            max_step_s: max_step,
+            envelope_policy: match self.envelope {
+                EnvelopeArg::Report => EnvelopePolicy::Report,
+                EnvelopeArg::Stop => EnvelopePolicy::Stop,
+            },
+            ground_alt_ft: Some(self.ground_alt_ft),
+        };
+        let mut sim = Simulation::new(a.clone(), x0, u0, 0.0, config)
+            .map_err(|e| CliError::usage("--state/--controls", e.to_string()))?;
+        let mut traj = Trajectory::new(&a);
+        let started = Instant::now();
+        let mut last_report = started;
+        let quiet = self.quiet;
+        let mut record_err = None;
+        let result = sim.run(
+            duration,
+            dt,
+            |t, _| {
+                let mut u = u0;
+                if let Some(s) = &schedule {
+                    s.apply(t, u.as_mut_slice());
+                }
+                u
+            },
+            |s| {
+                if let Err(e) = traj.record(s) {
+                    record_err.get_or_insert(e);
+                }
+                if !quiet && last_report.elapsed() > Duration::from_millis(500) {
+                    last_report = Instant::now();
+                    eprintln!(
+                        "simulate: t = {:.2} / {:.2} s ({:.0} %)",
+                        s.time_s(),
+                        duration,
+                        100.0 * s.time_s() / duration
+                    );
+                }
+            },
+        );
+        let wall = started.elapsed();
+        // Whatever happened, keep what was flown.
+        if let (Some(f), Some(p)) = (out_file, &self.out) {
+            traj.write_csv(std::io::BufWriter::new(f))
+                .map_err(|e| CliError::Runtime(format!("--out: writing {}: {e}", p.display())))?;
+        }
+        if let Some(e) = record_err {
+            return Err(CliError::Runtime(format!("recording outputs: {e}")));
+        }
+        let steps = result.map_err(|e| CliError::Runtime(format!("simulation stopped: {e}")))?;
+        Ok(format!(
+            "start: {start}\n{}",
+            summary(&sim, &traj, steps, dt, integrator, wall, self.out.as_ref())
+        ))
+    }
+}
+
+fn summary<A: Aircraft>(
+    sim: &Simulation<A>,
+    traj: &Trajectory,
+    steps: u64,
+    dt: f64,
+    integrator: Integrator,
+    wall: Duration,
+    out: Option<&PathBuf>,
+) -> String {
+    let mut s = format!(
+        "flew {:.3} s of {} ({} steps of {} s, {}) in {:.3} s wall\n",
+        sim.time_s() - sim.t0_s(),
+        sim.aircraft().name(),
+        steps,
+        dt,
+        integrator.name(),
+        wall.as_secs_f64()
+    );
+    let x = sim.state().as_slice();
+    let finals: Vec<String> = sim
+        .aircraft()
+        .state_info()
+        .iter()
+        .zip(x)
+        .map(|(v, xi)| format!("{} = {:.4}", v.name, xi))
+        .collect();
+    s += &format!("final: {}\n", finals.join(", "));
+    for e in sim.events() {
+        s += &format!("event: {e}\n");
+    }
+    if let Some(end) = sim.end_event() {
+        s += &format!("flight ended: {end}\n");
+    }
+    if let Some(p) = out {
+        s += &format!("wrote {} ({} rows)\n", p.display(), traj.len());
+    }
+    s
+}

@@ -1,0 +1,221 @@
+//! Numerical linearization (Stevens & Lewis Sec. 3.7): `ẋ = A x + B u`, `y = C x + D u`
+//! about any state/control point, by central differences of [`Aircraft::derivatives`].
+//!
+//! The outputs are all states followed by the aircraft's outputs (AN, ALAT, Mach, q̄, thrust
+//! for the F-16). Every matrix carries the names and units of its rows and columns.
+
+use nalgebra::DMatrix;
+
+use crate::aircraft::{Aircraft, VarInfo};
+use crate::error::ModelError;
+use crate::vector::StateVector;
+
+/// Central-difference step of variable `i`, relative to `max(|value|, 1)`.
+pub const DEFAULT_REL_STEP: f64 = 1e-5;
+
+/// A linear model with named, unit-carrying rows and columns.
+#[derive(Debug, Clone, PartialEq)]
+pub struct LinearModel {
+    /// State variables (columns of A and C, rows of A and B).
+    pub states: Vec<VarInfo>,
+    /// Inputs (columns of B and D).
+    pub inputs: Vec<VarInfo>,
+    /// Outputs (rows of C and D).
+    pub outputs: Vec<VarInfo>,
+    /// ∂ẋ/∂x.
+    pub a: DMatrix<f64>,
+    /// ∂ẋ/∂u.
+    pub b: DMatrix<f64>,
+    /// ∂y/∂x.
+    pub c: DMatrix<f64>,
+    /// ∂y/∂u.
+    pub d: DMatrix<f64>,
+}
+
+/// A subset of states and inputs (and outputs) forming a decoupled sub-model.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Partition {
+    /// Name (`longitudinal`, `lateral`).
+    pub name: &'static str,
+    /// State names, in order.
+    pub states: &'static [&'static str],
+    /// Input names.
+    pub inputs: &'static [&'static str],
+    /// Output names (states or aircraft outputs).
+    pub outputs: &'static [&'static str],
+}
+
+/// The F-16's longitudinal and lateral-directional partitions (book Sec. 3.7/3.8).
+pub const F16_PARTITIONS: [Partition; 2] = [
+    Partition {
+        name: "longitudinal",
+        states: &["vt_fps", "alpha_rad", "theta_rad", "q_rps", "power_pct"],
+        inputs: &["throttle", "elevator_deg"],
+        outputs: &[
+            "vt_fps",
+            "alpha_rad",
+            "theta_rad",
+            "q_rps",
+            "power_pct",
+            "an_g",
+        ],
+    },
+    Partition {
+        name: "lateral",
+        states: &["beta_rad", "phi_rad", "p_rps", "r_rps"],
+        inputs: &["aileron_deg", "rudder_deg"],
+        outputs: &["beta_rad", "phi_rad", "p_rps", "r_rps", "alat_g"],
+    },
+];
+
+/// The transport's longitudinal partition (its whole dynamics less altitude and range).
+pub const TRANSPORT_PARTITIONS: [Partition; 1] = [Partition {
+    name: "longitudinal",
+    states: &["vt_fps", "alpha_rad", "theta_rad", "q_rps"],
+    inputs: &["throttle", "elevator_deg"],
+    outputs: &["vt_fps", "alpha_rad", "theta_rad", "q_rps"],
+}];
+
+/// Linearize `aircraft` about `(x, u)` with central differences, step
+/// `rel_step · max(|value|, 1)` per variable.
+pub fn linearize<A: Aircraft>(
+    aircraft: &A,
+    x: &A::State,
+    u: &A::Controls,
+    rel_step: f64,
+) -> Result<LinearModel, ModelError> {
+    let n = A::State::LEN;
+    let m = A::Controls::LEN;
+    let q = A::Outputs::LEN;
+    let p = n + q;
+    aircraft.derivatives(x, u)?;
+    // f(x, u) -> (xdot, y) stacked as one vector of n + p.
+    let eval = |x: &A::State, u: &A::Controls| -> Result<Vec<f64>, ModelError> {
+        let d = aircraft.derivatives(x, u)?;
+        let mut v = Vec::with_capacity(n + p);
+        v.extend_from_slice(d.state_dot.as_slice());
+        v.extend_from_slice(x.as_slice());
+        v.extend_from_slice(d.outputs.as_slice());
+        Ok(v)
+    };
+    let mut ax = DMatrix::zeros(n, n);
+    let mut cx = DMatrix::zeros(p, n);
+    for j in 0..n {
+        let h = rel_step * x.as_slice()[j].abs().max(1.0);
+        let (mut xp, mut xm) = (*x, *x);
+        xp.as_mut_slice()[j] += h;
+        xm.as_mut_slice()[j] -= h;
+        let (fp, fm) = (eval(&xp, u)?, eval(&xm, u)?);
+        for i in 0..n {
+            ax[(i, j)] = (fp[i] - fm[i]) / (2.0 * h);
+        }
+        for i in 0..p {
+            cx[(i, j)] = (fp[n + i] - fm[n + i]) / (2.0 * h);
+        }
+    }
+    // The state outputs are exact identities, not differences.
+    for i in 0..n {
+        for j in 0..n {
+            cx[(i, j)] = if i == j { 1.0 } else { 0.0 };
+        }
+    }
+    let mut bu = DMatrix::zeros(n, m);
+    let mut du = DMatrix::zeros(p, m);
+    for j in 0..m {
+        let h = rel_step * u.as_slice()[j].abs().max(1.0);
+        let (mut up, mut um) = (*u, *u);
+        up.as_mut_slice()[j] += h;
+        um.as_mut_slice()[j] -= h;
+        let (fp, fm) = (eval(x, &up)?, eval(x, &um)?);
+        for i in 0..n {
+            bu[(i, j)] = (fp[i] - fm[i]) / (2.0 * h);
+        }
+        for i in n..p {
+            du[(i, j)] = (fp[n + i] - fm[n + i]) / (2.0 * h);
+        }
+    }
+    Ok(LinearModel {
+        states: aircraft.state_info().to_vec(),
+        inputs: aircraft.control_info().to_vec(),
+        outputs: aircraft
+            .state_info()
+            .iter()
+            .chain(aircraft.output_info())
+            .copied()
+            .collect(),
+        a: ax,
+        b: bu,
+        c: cx,
+        d: du,
+    })
+}
+
+/// Why a sub-model could not be extracted.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+#[error("linear model has no {kind} named `{name}`")]
+pub struct UnknownVariable {
+    /// "state", "input" or "output".
+    pub kind: &'static str,
+    /// The name asked for.
+    pub name: String,
+}
+
+fn indices(
+    info: &[VarInfo],
+    names: &[&str],
+    kind: &'static str,
+) -> Result<Vec<usize>, UnknownVariable> {
+    names
+        .iter()
+        .map(|n| {
+            info.iter()
+                .position(|v| v.name == *n)
+                .ok_or_else(|| UnknownVariable {
+                    kind,
+                    name: n.to_string(),
+                })
+        })
+        .collect()
+}
+
+impl LinearModel {
+    /// The sub-model on the named states, inputs and outputs (rows/columns selected, in the
+    /// given order).
+    pub fn select(
+        &self,
+        states: &[&str],
+        inputs: &[&str],
+        outputs: &[&str],
+    ) -> Result<LinearModel, UnknownVariable> {
+        let si = indices(&self.states, states, "state")?;
+        let ii = indices(&self.inputs, inputs, "input")?;
+        let oi = indices(&self.outputs, outputs, "output")?;
+        let pick = |m: &DMatrix<f64>, r: &[usize], c: &[usize]| {
+            DMatrix::from_fn(r.len(), c.len(), |i, j| m[(r[i], c[j])])
+        };
+        Ok(LinearModel {
+            states: si.iter().map(|&i| self.states[i]).collect(),
+            inputs: ii.iter().map(|&i| self.inputs[i]).collect(),
+            outputs: oi.iter().map(|&i| self.outputs[i]).collect(),
+            a: pick(&self.a, &si, &si),
+            b: pick(&self.b, &si, &ii),
+            c: pick(&self.c, &oi, &si),
+            d: pick(&self.d, &oi, &ii),
+        })
+    }
+
+    /// The sub-model of a [`Partition`].
+    pub fn partition(&self, p: &Partition) -> Result<LinearModel, UnknownVariable> {
+        self.select(p.states, p.inputs, p.outputs)
+    }
+
+    /// Index of a state, input or output by name.
+    pub fn index(&self, kind: &str, name: &str) -> Option<usize> {
+        let info = match kind {
+            "state" => &self.states,
+            "input" => &self.inputs,
+            _ => &self.outputs,
+        };
+        info.iter().position(|v| v.name == name)
+    }
+}
