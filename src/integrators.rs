@@ -233,7 +233,12 @@ pub fn rk45_integrate<V: StateVector, E>(
 ) -> Result<AdaptiveOutcome<V>, AdaptiveError<E>> {
     let mut x = *x0;
     let mut t = 0.0;
-    let mut h = h0.min(duration);
+    // A non-positive or non-finite first step would never advance: start with the interval.
+    let mut h = if h0.is_finite() && h0 > 0.0 {
+        h0.min(duration)
+    } else {
+        duration
+    };
     let (mut accepted, mut rejected) = (0, 0);
     let h_min = 1e-12 * duration.max(1e-300);
     let mut next_h = h;

@@ -125,6 +125,25 @@ impl ControlSchedule {
     }
 }
 
+impl ControlSchedule {
+    /// Controls at `t_s` for a schedule of increments: `base` plus the last row with time ≤
+    /// `t_s` (zero-order hold); before the first row, `base` unchanged.
+    pub fn apply_relative(&self, t_s: f64, base: &mut [f64]) {
+        let rows = self.times_s.partition_point(|t| *t <= t_s);
+        if rows == 0 {
+            return;
+        }
+        let n = self.columns.len();
+        for (c, v) in self
+            .columns
+            .iter()
+            .zip(&self.values[(rows - 1) * n..rows * n])
+        {
+            base[*c] += *v;
+        }
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -146,6 +165,9 @@ mod tests {
         assert_eq!(u[1], 1.0);
         s.apply(99.0, &mut u);
         assert_eq!(u[1], -1.0);
+        let mut v = [0.5, -1.0, 0.0, 0.0];
+        s.apply_relative(1.5, &mut v);
+        assert_eq!(v, [0.5, -4.0, 0.0, 0.0]);
         let bad = |t: &str| ControlSchedule::parse_csv(t, &CONTROL_INFO).unwrap_err();
         assert_eq!(bad("t_s,flaps\n0,1").line, 1);
         assert_eq!(bad("t_s,throttle\n0,1\n0,2").line, 3);

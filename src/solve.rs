@@ -65,7 +65,9 @@ pub fn levenberg_marquardt<E>(
     let mut r = eval(&mut f, &z)?;
     let m = r.len();
     let mut rn = norm(&r);
-    let mut lambda = 1e-3;
+    // Start close to Gauss–Newton (quadratic convergence near a solution); the damping grows
+    // only when a step fails to reduce the residual.
+    let mut lambda = 1e-9;
     let mut iterations = 0;
     while rn > opts.tolerance && iterations < opts.max_iterations {
         iterations += 1;
@@ -202,11 +204,13 @@ pub fn nelder_mead<E>(
                 pts[n] = xc;
                 vals[n] = fc;
             } else {
-                for i in 1..=n {
-                    for j in 0..n {
-                        pts[i][j] = pts[0][j] + 0.5 * (pts[i][j] - pts[0][j]);
+                // Shrink every vertex halfway towards the best one.
+                let (best, rest) = pts.split_first_mut().expect("n + 1 vertices");
+                for (p, v) in rest.iter_mut().zip(&mut vals[1..]) {
+                    for (pj, bj) in p.iter_mut().zip(best.iter()) {
+                        *pj = bj + 0.5 * (*pj - bj);
                     }
-                    vals[i] = cost(&pts[i]);
+                    *v = cost(p);
                 }
             }
         }

@@ -194,9 +194,7 @@ impl Table {
     /// Interpolate a 1-D table at a position located on an axis equal to its own.
     #[inline]
     pub fn at_1d(&self, c: Position) -> f64 {
-        let a = self.values[c.index];
-        let b = self.values[c.index + 1];
-        a + c.frac * (b - a)
+        lerp(self.values[c.index], self.values[c.index + 1], c.frac)
     }
 
     /// Interpolate a 2-D table at positions located on axes equal to its own.
@@ -206,9 +204,20 @@ impl Table {
         let lo = r.index * n + c.index;
         // One bounds check for the four corners.
         let cell = &self.values[lo..lo + n + 2];
-        let v0 = cell[0] + c.frac * (cell[1] - cell[0]);
-        let v1 = cell[n] + c.frac * (cell[n + 1] - cell[n]);
-        v0 + r.frac * (v1 - v0)
+        let v0 = lerp(cell[0], cell[1], c.frac);
+        let v1 = lerp(cell[n], cell[n + 1], c.frac);
+        lerp(v0, v1, r.frac)
+    }
+}
+
+/// `a + f (b − a)`, exact at both ends: the last breakpoint of an axis is reached with
+/// `f = 1`, where `a + (b − a)` can miss `b` by an ulp.
+#[inline]
+fn lerp(a: f64, b: f64, f: f64) -> f64 {
+    if f == 1.0 {
+        b
+    } else {
+        a + f * (b - a)
     }
 }
 
@@ -246,7 +255,8 @@ mod tests {
         for x in [-30.0, -10.0, -7.5, -5.0, 0.0, 2.5, 5.0, 9.0, 10.0, 40.0] {
             let (a, b) = (u.locate(x), n.locate(x));
             assert_eq!(a.index, b.index, "x = {x}");
-            assert!((a.frac - b.frac).abs() < 1e-9, "x = {x}");
+            // The 1e-9 breakpoint offset is amplified by up to 7 segments of extrapolation.
+            assert!((a.frac - b.frac).abs() < 1e-8, "x = {x}");
         }
         assert_eq!(
             u.locate(-30.0),

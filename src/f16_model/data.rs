@@ -358,6 +358,21 @@ fn take_table(
     if t.cols.name != col_axis {
         return Err(axis_name_err("column", col_axis, &t.cols.name));
     }
+    // Non-finite cells are reported with their location, before any shape check.
+    let bad_cell = match &t.values {
+        FileValues::OneD(v) => v
+            .iter()
+            .position(|x| !x.is_finite())
+            .map(|j| (format!("{key}[{j}]"), v[j])),
+        FileValues::TwoD(rows) => rows.iter().enumerate().find_map(|(i, r)| {
+            r.iter()
+                .position(|x| !x.is_finite())
+                .map(|j| (format!("{key}[{i}][{j}]"), r[j]))
+        }),
+    };
+    if let Some((location, value)) = bad_cell {
+        return Err(DataError::NonFinite { location, value });
+    }
     match (row_axis, t.rows, t.values) {
         (None, None, FileValues::OneD(v)) => {
             let cols = axis(key, t.cols)?;

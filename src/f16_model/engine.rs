@@ -73,7 +73,8 @@ mod tests {
         // Equilibrium: power equals commanded power below and above the afterburner boundary.
         assert_eq!(power_rate_pct_ps(30.0, 30.0), 0.0);
         assert_eq!(power_rate_pct_ps(80.0, 80.0), 0.0);
-        // Crossing into afterburner: the lag aims at 60 % with RTAU(60 - P).
-        assert!((power_rate_pct_ps(20.0, 90.0) - 0.1 * 40.0).abs() < 1e-12);
+        // Crossing into afterburner: the lag aims at 60 % with RTAU(60 - P) = RTAU(40)
+        // = 1.9 - 0.036*40 = 0.46 /s.
+        assert!((power_rate_pct_ps(20.0, 90.0) - 0.46 * 40.0).abs() < 1e-12);
     }
 }

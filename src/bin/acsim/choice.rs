@@ -45,7 +45,7 @@ pub struct AircraftArgs {
     #[arg(long, value_name = "PATH")]
     pub aircraft_file: Option<PathBuf>,
     /// c.g. position, fraction of the mean chord (F-16 default 0.35, transport 0.25).
-    #[arg(long)]
+    #[arg(long, allow_hyphen_values = true)]
     pub xcg: Option<f64>,
     /// Moment-equation constants (F-16).
     #[arg(long, value_enum, default_value = "published")]
@@ -70,7 +70,7 @@ pub trait WithAircraft {
 #[derive(Debug, Clone)]
 pub enum AnyAircraft {
     /// F-16.
-    F16(F16),
+    F16(Box<F16>),
     /// Transport.
     Transport(Transport),
 }
@@ -79,7 +79,7 @@ impl AnyAircraft {
     /// Call `cmd` with the concrete aircraft.
     pub fn dispatch<C: WithAircraft>(self, cmd: C) -> Result<C::Output, CliError> {
         match self {
-            AnyAircraft::F16(a) => cmd.run(a),
+            AnyAircraft::F16(a) => cmd.run(*a),
             AnyAircraft::Transport(a) => cmd.run(a),
         }
     }
@@ -108,7 +108,7 @@ impl AircraftArgs {
                 if let Some(x) = self.xcg {
                     a = a.with_xcg(x).map_err(xcg_err)?;
                 }
-                Ok(AnyAircraft::F16(a))
+                Ok(AnyAircraft::F16(Box::new(a)))
             }
             AircraftKind::Transport => {
                 if self.aircraft_file.is_some() {

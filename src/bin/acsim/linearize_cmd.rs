@@ -24,7 +24,7 @@ pub struct LinearizeArgs {
     #[arg(long, allow_hyphen_values = true, requires = "state")]
     pub controls: Option<String>,
     /// Central-difference step relative to max(|value|, 1).
-    #[arg(long, default_value_t = DEFAULT_REL_STEP)]
+    #[arg(long, default_value_t = DEFAULT_REL_STEP, allow_hyphen_values = true)]
     pub rel_step: f64,
     /// Print JSON.
     #[arg(long)]

@@ -49,26 +49,29 @@ pub struct SimulateArgs {
     #[command(flatten)]
     pub condition: TrimConditionArgs,
     /// Flight duration, s.
-    #[arg(long, default_value_t = 10.0)]
+    #[arg(long, default_value_t = 10.0, allow_hyphen_values = true)]
     pub duration_s: f64,
     /// Step (and output) interval, s.
-    #[arg(long, default_value_t = 0.01)]
+    #[arg(long, default_value_t = 0.01, allow_hyphen_values = true)]
     pub dt_s: f64,
     /// Largest internal integration step, s (default: dt).
-    #[arg(long)]
+    #[arg(long, allow_hyphen_values = true)]
     pub max_step_s: Option<f64>,
     /// Integration method.
     #[arg(long, value_enum, default_value = "rk4")]
     pub integrator: IntegratorArg,
     /// Relative tolerance for rk45.
-    #[arg(long, default_value_t = 1e-8)]
+    #[arg(long, default_value_t = 1e-8, allow_hyphen_values = true)]
     pub rtol: f64,
     /// Absolute tolerance for rk45.
-    #[arg(long, default_value_t = 1e-10)]
+    #[arg(long, default_value_t = 1e-10, allow_hyphen_values = true)]
     pub atol: f64,
     /// Control schedule: CSV with header `t_s,<control names>`, zero-order hold.
     #[arg(long, value_name = "CSV")]
     pub schedule: Option<PathBuf>,
+    /// The schedule holds increments added to the initial (e.g. trimmed) controls.
+    #[arg(long, requires = "schedule")]
+    pub schedule_relative: bool,
     /// What to do on leaving the data envelope.
     #[arg(long, value_enum, default_value = "report")]
     pub envelope: EnvelopeArg,
@@ -172,14 +175,17 @@ impl WithAircraft for &SimulateArgs {
         let started = Instant::now();
         let mut last_report = started;
         let quiet = self.quiet;
+        let relative = self.schedule_relative;
         let mut record_err = None;
         let result = sim.run(
             duration,
             dt,
             |t, _| {
                 let mut u = u0;
-                if let Some(s) = &schedule {
-                    s.apply(t, u.as_mut_slice());
+                match &schedule {
+                    Some(s) if relative => s.apply_relative(t, u.as_mut_slice()),
+                    Some(s) => s.apply(t, u.as_mut_slice()),
+                    None => {}
                 }
                 u
             },

@@ -14,7 +14,7 @@ use crate::error::CliError;
 #[derive(Debug, Clone, Args)]
 pub struct TrimConditionArgs {
     /// True airspeed, ft/s.
-    #[arg(long, default_value_t = 502.0)]
+    #[arg(long, default_value_t = 502.0, allow_hyphen_values = true)]
     pub vt_fps: f64,
     /// Altitude, ft.
     #[arg(long, default_value_t = 0.0, allow_hyphen_values = true)]
