@@ -51,3 +51,8 @@ pub use trajectory::Trajectory;
 pub use transport::{Transport, TransportConfig};
 pub use trim::{trim, trim_from, Trim, TrimError, TrimKind, TrimOptions, TrimPoint, TrimTarget};
 pub use vector::StateVector;
+
+/// The README's Rust example, compiled and run as a doctest.
+#[cfg(doctest)]
+#[doc = include_str!("../README.md")]
+pub struct ReadmeDoctests;

@@ -121,11 +121,12 @@ pub struct RigidBodyRates {
 #[inline]
 pub fn flat_earth(x: &[f64], fm: &ForcesMoments, mp: &MassProperties) -> RigidBodyRates {
     let vt = x[idx::VT];
-    let (sa, ca) = x[idx::ALPHA].sin_cos();
-    let (sb, cbta) = x[idx::BETA].sin_cos();
-    let (sph, cph) = x[idx::PHI].sin_cos();
-    let (sth, cth) = x[idx::THETA].sin_cos();
-    let (spsi, cpsi) = x[idx::PSI].sin_cos();
+    // libm's sincos shares one argument reduction between sin and cos (std calls both).
+    let (sa, ca) = libm::sincos(x[idx::ALPHA]);
+    let (sb, cbta) = libm::sincos(x[idx::BETA]);
+    let (sph, cph) = libm::sincos(x[idx::PHI]);
+    let (sth, cth) = libm::sincos(x[idx::THETA]);
+    let (spsi, cpsi) = libm::sincos(x[idx::PSI]);
     let (p, q, r) = (x[idx::P], x[idx::Q], x[idx::R]);
     let g = mp.g_fps2;
     let rm = mp.inv_mass_per_slug;
@@ -143,16 +144,19 @@ pub fn flat_earth(x: &[f64], fm: &ForcesMoments, mp: &MassProperties) -> RigidBo
     let vdot = p * w - r * u + gcth * sph + ay;
     let wdot = q * u - p * v + gcth * cph + az;
     let dum = u * u + w * w;
+    // Each divisor once (divisions dominate this function's latency).
+    let inv_dum = 1.0 / dum;
+    let inv_cth = 1.0 / cth;
 
     let mut xd = [0.0; RIGID_BODY_STATES];
     xd[idx::VT] = (u * udot + v * vdot + w * wdot) / vt;
-    xd[idx::ALPHA] = (u * wdot - w * udot) / dum;
-    xd[idx::BETA] = (vt * vdot - v * xd[idx::VT]) * cbta / dum;
+    xd[idx::ALPHA] = (u * wdot - w * udot) * inv_dum;
+    xd[idx::BETA] = (vt * vdot - v * xd[idx::VT]) * cbta * inv_dum;
 
     // Euler-angle kinematics (eq. 1.4-4).
-    xd[idx::PHI] = p + (sth / cth) * (qsph + r * cph);
+    xd[idx::PHI] = p + (sth * inv_cth) * (qsph + r * cph);
     xd[idx::THETA] = q * cph - r * sph;
-    xd[idx::PSI] = (qsph + r * cph) / cth;
+    xd[idx::PSI] = (qsph + r * cph) * inv_cth;
 
     // Moment equations with the c1..c9 constants (eq. 2.5-19), engine momentum hx.
     let c = &mp.inertia.c;

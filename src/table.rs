@@ -13,8 +13,8 @@ use crate::error::DataError;
 #[derive(Debug, Clone, PartialEq)]
 pub struct Axis {
     breakpoints: Vec<f64>,
-    /// `Some(step)` when the breakpoints are uniformly spaced (exactly, as written).
-    uniform_step: Option<f64>,
+    /// `Some(1/step)` when the breakpoints are uniformly spaced (within round-off).
+    uniform_inv_step: Option<f64>,
 }
 
 /// Where an argument falls on an [`Axis`]: the segment `[i, i+1]` and the fraction `f`
@@ -46,13 +46,17 @@ impl Axis {
                 breakpoints[i + 1]
             ));
         }
+        // Uniform within round-off of the written decimals (0.2·3 ≠ 0.6 in binary): the
+        // division then finds the segment, off by one only within an ulp of a breakpoint,
+        // where the neighbouring segment gives the same value to the ulp; the fraction is
+        // always taken from the actual breakpoints.
         let step = breakpoints[1] - breakpoints[0];
         let uniform = breakpoints
             .iter()
             .enumerate()
-            .all(|(i, b)| *b == breakpoints[0] + step * i as f64);
+            .all(|(i, b)| (*b - (breakpoints[0] + step * i as f64)).abs() <= 1e-9 * step);
         Ok(Axis {
-            uniform_step: uniform.then_some(step),
+            uniform_inv_step: uniform.then_some(1.0 / step),
             breakpoints,
         })
     }
@@ -72,25 +76,32 @@ impl Axis {
         false
     }
 
+    /// Segment index of `x` on a non-uniform axis (binary search), clamped to the ends.
+    #[inline(never)]
+    fn search(&self, x: f64) -> usize {
+        let last = self.breakpoints.len() - 2;
+        self.breakpoints[1..=last].partition_point(|b| *b <= x)
+    }
+
     /// Locate `x`: segment index clamped to the end segments, fraction unclamped.
     #[inline]
     pub fn locate(&self, x: f64) -> Position {
         let bp = &self.breakpoints;
         let last = bp.len() - 2;
-        let index = match self.uniform_step {
-            Some(step) => {
-                // Division (not multiplication by 1/step) keeps breakpoints exact: at a
-                // breakpoint (x - x0)/step is an exact integer.
-                let s = ((x - bp[0]) / step).floor();
-                if s <= 0.0 {
-                    0
-                } else if s >= last as f64 {
-                    last
+        let index = match self.uniform_inv_step {
+            None => self.search(x),
+            Some(inv_step) => {
+                // The multiplication may land one segment off within an ulp of a
+                // breakpoint; the fraction below then comes out as exactly 0 or 1 of the
+                // neighbouring segment, which gives the same value. For s > 0 truncation is
+                // floor; below the first breakpoint (and for NaN) the index clamps to 0.
+                let s = (x - bp[0]) * inv_step;
+                if s > 0.0 {
+                    (s as usize).min(last)
                 } else {
-                    s as usize
+                    0
                 }
             }
-            None => bp[1..=last].partition_point(|b| *b <= x),
         };
         let frac = (x - bp[index]) / (bp[index + 1] - bp[index]);
         Position { index, frac }
@@ -210,15 +221,11 @@ impl Table {
     }
 }
 
-/// `a + f (b − a)`, exact at both ends: the last breakpoint of an axis is reached with
-/// `f = 1`, where `a + (b − a)` can miss `b` by an ulp.
+/// Linear interpolation `(1 − f) a + f b`, exact at both ends: the last breakpoint of an
+/// axis is reached with `f = 1`, where the form `a + f (b − a)` can miss `b` by an ulp.
 #[inline]
 fn lerp(a: f64, b: f64, f: f64) -> f64 {
-    if f == 1.0 {
-        b
-    } else {
-        a + f * (b - a)
-    }
+    (1.0 - f) * a + f * b
 }
 
 fn check_finite(values: &[f64], ncols: Option<usize>) -> Result<(), String> {
@@ -248,30 +255,32 @@ mod tests {
     }
 
     #[test]
-    fn uniform_and_search_locate_agree() {
-        let u = axis(&[-10.0, -5.0, 0.0, 5.0, 10.0]);
-        let n = axis(&[-10.0, -5.0, 0.0, 5.0, 10.000000001]);
-        assert!(u.uniform_step.is_some() && n.uniform_step.is_none());
-        for x in [-30.0, -10.0, -7.5, -5.0, 0.0, 2.5, 5.0, 9.0, 10.0, 40.0] {
-            let (a, b) = (u.locate(x), n.locate(x));
-            assert_eq!(a.index, b.index, "x = {x}");
-            // The 1e-9 breakpoint offset is amplified by up to 7 segments of extrapolation.
-            assert!((a.frac - b.frac).abs() < 1e-8, "x = {x}");
+    fn division_and_search_give_the_same_values() {
+        // Near-uniform decimals (0.2·3 ≠ 0.6 in binary) take the division path.
+        let u = axis(&[0.0, 0.2, 0.4, 0.6, 0.8, 1.0]);
+        let n = axis(&[0.0, 0.2, 0.4, 0.6, 0.8, 1.001]);
+        assert!(u.uniform_inv_step.is_some() && n.uniform_inv_step.is_none());
+        let t = Table::new_1d(u.clone(), vec![3.0, -1.0, 2.5, 7.0, 0.125, -4.0]).unwrap();
+        let at_search = |x: f64| {
+            let index = u.search(x);
+            let frac =
+                (x - u.breakpoints[index]) / (u.breakpoints[index + 1] - u.breakpoints[index]);
+            t.at_1d(Position { index, frac })
+        };
+        for k in -50..=150 {
+            let x = k as f64 * 0.01;
+            let (a, b) = (t.eval_1d(x), at_search(x));
+            assert!(
+                (a - b).abs() <= 1e-14 * a.abs().max(1.0),
+                "x = {x}: {a} vs {b}"
+            );
         }
-        assert_eq!(
-            u.locate(-30.0),
-            Position {
-                index: 0,
-                frac: -4.0
-            }
-        );
-        assert_eq!(
-            u.locate(40.0),
-            Position {
-                index: 3,
-                frac: 7.0
-            }
-        );
+        // Grid points are exact on both paths.
+        for (i, bp) in u.breakpoints().iter().enumerate() {
+            assert_eq!(t.eval_1d(*bp), t.value(0, i));
+        }
+        assert_eq!(n.locate(-1.0).index, 0);
+        assert_eq!(n.locate(5.0).index, 4);
     }
 
     #[test]

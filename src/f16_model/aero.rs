@@ -13,12 +13,12 @@ const CY_RDR: f64 = 0.086;
 const CZ_BETA_DEG_PER_RAD: f64 = 57.3;
 /// CZ per unit elevator/25° (function CZ).
 const CZ_EL: f64 = -0.19;
-/// Aileron normalization, deg (DAIL = AIL/20).
-const AIL_NORM_DEG: f64 = 20.0;
-/// Rudder normalization, deg (DRDR = RDR/30).
-const RDR_NORM_DEG: f64 = 30.0;
-/// Elevator normalization in CZ, deg.
-const EL_NORM_DEG: f64 = 25.0;
+/// Aileron normalization (DAIL = AIL/20), as a multiplier.
+const PER_AIL_NORM_DEG: f64 = 1.0 / 20.0;
+/// Rudder normalization (DRDR = RDR/30), as a multiplier.
+const PER_RDR_NORM_DEG: f64 = 1.0 / 30.0;
+/// Elevator normalization in CZ (EL/25), as a multiplier.
+const PER_EL_NORM_DEG: f64 = 1.0 / 25.0;
 
 /// Total non-dimensional force and moment coefficients, body axes.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -74,13 +74,13 @@ pub fn coefficients(d: &F16Data, i: &AeroInput) -> Coefficients {
     // SIGN(1.0, BETA): +1 for beta >= 0.
     let sign_b = if i.beta_deg >= 0.0 { 1.0 } else { -1.0 };
 
-    let dail = i.aileron_deg / AIL_NORM_DEG;
-    let drdr = i.rudder_deg / RDR_NORM_DEG;
+    let dail = i.aileron_deg * PER_AIL_NORM_DEG;
+    let drdr = i.rudder_deg * PER_RDR_NORM_DEG;
 
     let cxt = d.cx.at_2d(el, a);
     let cyt = CY_BETA_PER_DEG * i.beta_deg + CY_AIL * dail + CY_RDR * drdr;
     let cb = i.beta_deg / CZ_BETA_DEG_PER_RAD;
-    let czt = d.cz0.at_1d(a) * (1.0 - cb * cb) + CZ_EL * (i.elevator_deg / EL_NORM_DEG);
+    let czt = d.cz0.at_1d(a) * (1.0 - cb * cb) + CZ_EL * (i.elevator_deg * PER_EL_NORM_DEG);
     let clt = sign_b * d.cl.at_2d(abs_b, a) + d.dlda.at_2d(b, a) * dail + d.dldr.at_2d(b, a) * drdr;
     let cmt = d.cm.at_2d(el, a);
     let cnt = sign_b * d.cn.at_2d(abs_b, a) + d.dnda.at_2d(b, a) * dail + d.dndr.at_2d(b, a) * drdr;
@@ -99,7 +99,7 @@ pub fn coefficients(d: &F16Data, i: &AeroInput) -> Coefficients {
     // Moment transfer from the reference c.g. to the actual one.
     let dx = k.xcg_ref - i.xcg;
     let cmt = cmt + cq * dmp(6) + czt * dx;
-    let cnt = cnt + b2v * (dmp(7) * r + dmp(8) * p) - cyt * dx * k.mean_chord_ft / k.span_ft;
+    let cnt = cnt + b2v * (dmp(7) * r + dmp(8) * p) - cyt * dx * k.chord_over_span;
 
     Coefficients {
         cx: cxt,

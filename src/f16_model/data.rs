@@ -165,6 +165,8 @@ pub struct F16Constants {
     pub c_published_rounded: [f64; 9],
     /// Sea-level air density, slug/ft³.
     pub rho0_slug_per_ft3: f64,
+    /// c̄ / b, derived (the yawing-moment c.g. transfer uses it on every evaluation).
+    pub(crate) chord_over_span: f64,
 }
 
 /// The data envelope limits `[min, max]`.
@@ -440,6 +442,7 @@ fn build(f: F16File) -> Result<F16Data, DataError> {
         jxz_slug_ft2: finite("constants.jxz_slug_ft2", c.jxz_slug_ft2)?,
         c_published_rounded: rounded,
         rho0_slug_per_ft3: positive("rho0_slug_per_ft3", f.atmosphere.rho0_slug_per_ft3)?,
+        chord_over_span: c.mean_chord_ft / c.span_ft,
     };
     if c.jx_slug_ft2 * c.jz_slug_ft2 <= c.jxz_slug_ft2 * c.jxz_slug_ft2 {
         return Err(DataError::InvalidConstant {

@@ -1,0 +1,38 @@
+//! The README's examples run: every `$ acsim ...` line of its `console` blocks is executed
+//! with the built binary and must succeed (the Rust example is a doctest in `src/lib.rs`).
+
+use std::path::Path;
+use std::process::Command;
+
+#[test]
+fn readme_console_examples_succeed() {
+    let root = Path::new(env!("CARGO_MANIFEST_DIR"));
+    let readme = std::fs::read_to_string(root.join("README.md")).unwrap();
+    let mut in_console = false;
+    let mut ran = 0;
+    for line in readme.lines() {
+        if line.starts_with("```") {
+            in_console = line.trim() == "```console";
+            continue;
+        }
+        let Some(cmd) = line.strip_prefix("$ acsim ").filter(|_| in_console) else {
+            continue;
+        };
+        let out = Command::new(env!("CARGO_BIN_EXE_acsim"))
+            .args(cmd.split_whitespace())
+            .current_dir(root)
+            .output()
+            .unwrap();
+        assert!(
+            out.status.success(),
+            "README example failed: acsim {cmd}\n{}",
+            String::from_utf8_lossy(&out.stderr)
+        );
+        assert!(!out.stdout.is_empty(), "acsim {cmd} printed nothing");
+        ran += 1;
+    }
+    assert!(
+        ran >= 6,
+        "expected the README's console examples, found {ran}"
+    );
+}
