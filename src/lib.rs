@@ -46,7 +46,9 @@ pub use aircraft::{Aircraft, Derivatives, EnvelopeLimit, VarInfo, VarKind};
 pub use error::{DataError, ModelError, SimError};
 pub use f16_model::{DataVariant, F16Data, InertiaForm, F16};
 pub use integrators::Integrator;
-pub use simulation::{EnvelopePolicy, Event, EventKind, SimConfig, Simulation, StepStatus};
+pub use simulation::{
+    EnvelopePolicy, Event, EventKind, SimConfig, SimSnapshot, Simulation, StepStatus,
+};
 pub use trajectory::Trajectory;
 pub use transport::{Transport, TransportConfig};
 pub use trim::{trim, trim_from, Trim, TrimError, TrimKind, TrimOptions, TrimPoint, TrimTarget};

@@ -121,6 +121,32 @@ impl fmt::Display for Event {
     }
 }
 
+/// Everything that defines a simulation's evolution besides its aircraft and config: the
+/// plain-data image used to save and restore it (FMU state, serialization, env resets).
+#[derive(Debug, Clone, PartialEq)]
+pub struct SimSnapshot<S, C> {
+    /// State vector.
+    pub state: S,
+    /// Controls.
+    pub controls: C,
+    /// Start time, s.
+    pub t0_s: f64,
+    /// Time at the last change of step size, s.
+    pub base_t_s: f64,
+    /// Steps of `last_dt_s` since `base_t_s`.
+    pub base_steps: u64,
+    /// The current step size, s (0 before the first step).
+    pub last_dt_s: f64,
+    /// Bit mask of envelope limits currently violated.
+    pub outside_mask: u64,
+    /// The event that ended the flight, if any.
+    pub end: Option<Event>,
+    /// RK45's step-size hint, s.
+    pub rk45_h_s: f64,
+    /// Events so far.
+    pub events: Vec<Event>,
+}
+
 /// Whether the flight goes on after a step.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum StepStatus {
@@ -244,6 +270,60 @@ impl<A: Aircraft> Simulation<A> {
     /// The event that ended the flight, if it has ended.
     pub fn end_event(&self) -> Option<&Event> {
         self.end.as_ref()
+    }
+
+    /// A plain-data image of the simulation (everything but the aircraft and config).
+    pub fn snapshot(&self) -> SimSnapshot<A::State, A::Controls> {
+        SimSnapshot {
+            state: self.state,
+            controls: self.controls,
+            t0_s: self.t0_s,
+            base_t_s: self.base_t_s,
+            base_steps: self.base_steps,
+            last_dt_s: self.last_dt_s,
+            outside_mask: self.outside,
+            end: self.end.clone(),
+            rk45_h_s: self.rk45_h_s,
+            events: self.events.clone(),
+        }
+    }
+
+    /// Restore an image taken with [`Simulation::snapshot`] (possibly from another instance
+    /// with the same aircraft and config). Rejects non-finite numbers and a state where the
+    /// model cannot be evaluated; on error the simulation is unchanged.
+    pub fn restore(&mut self, snap: &SimSnapshot<A::State, A::Controls>) -> Result<(), SimError> {
+        let times = [
+            ("t0_s", snap.t0_s),
+            ("base_t_s", snap.base_t_s),
+            ("last_dt_s", snap.last_dt_s),
+            ("rk45_h_s", snap.rk45_h_s),
+        ];
+        if let Some((name, value)) = times.into_iter().find(|(_, v)| !v.is_finite()) {
+            return Err(SimError::InvalidStep { name, value });
+        }
+        if snap.last_dt_s < 0.0 || snap.rk45_h_s < 0.0 {
+            return Err(SimError::InvalidStep {
+                name: "last_dt_s",
+                value: snap.last_dt_s.min(snap.rk45_h_s),
+            });
+        }
+        self.aircraft
+            .derivatives(&snap.state, &snap.controls)
+            .map_err(|source| SimError::Model {
+                t_s: snap.base_t_s,
+                source,
+            })?;
+        self.state = snap.state;
+        self.controls = snap.controls;
+        self.t0_s = snap.t0_s;
+        self.base_t_s = snap.base_t_s;
+        self.base_steps = snap.base_steps;
+        self.last_dt_s = snap.last_dt_s;
+        self.outside = snap.outside_mask;
+        self.end = snap.end.clone();
+        self.rk45_h_s = snap.rk45_h_s;
+        self.events = snap.events.clone();
+        Ok(())
     }
 
     /// Derivatives and outputs at the current state and controls.

@@ -545,3 +545,38 @@ fn invalid_configurations_are_rejected() {
         })
     ));
 }
+
+#[test]
+fn snapshot_restore_replays_bit_identically() {
+    let f16 = acsim::F16::new();
+    let x = [
+        502.0, 0.03691, 0.0, 0.1, 0.03691, 0.0, 0.2, 0.0, 0.0, 0.0, 0.0, 1000.0, 9.0,
+    ];
+    let u = [0.1385, -0.7588, 1.0, 0.0];
+    let mut sim =
+        acsim::Simulation::new(f16.clone(), x, u, 0.0, acsim::SimConfig::default()).unwrap();
+    for _ in 0..50 {
+        sim.step(0.01).unwrap();
+    }
+    let snap = sim.snapshot();
+    let mut a = sim.clone();
+    // A fresh instance restored from the image continues exactly like the original.
+    let mut b = acsim::Simulation::new(f16, x, u, 0.0, acsim::SimConfig::default()).unwrap();
+    b.restore(&snap).unwrap();
+    for _ in 0..100 {
+        a.step(0.01).unwrap();
+        b.step(0.01).unwrap();
+    }
+    assert_eq!(a.state(), b.state());
+    assert_eq!(a.time_s().to_bits(), b.time_s().to_bits());
+    assert_eq!(a.events(), b.events());
+    // A corrupt image is rejected and leaves the simulation unchanged.
+    let mut bad = snap.clone();
+    bad.state[0] = f64::NAN;
+    let before = *b.state();
+    assert!(b.restore(&bad).is_err());
+    assert_eq!(*b.state(), before);
+    let mut bad = snap;
+    bad.base_t_s = f64::INFINITY;
+    assert!(b.restore(&bad).is_err());
+}
