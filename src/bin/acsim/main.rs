@@ -7,6 +7,7 @@ mod choice;
 mod derivatives;
 mod error;
 mod linearize_cmd;
+mod record;
 mod simulate;
 mod trim_cmd;
 

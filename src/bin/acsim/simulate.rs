@@ -81,6 +81,12 @@ pub struct SimulateArgs {
     /// Write the trajectory to this CSV file.
     #[arg(long, value_name = "CSV")]
     pub out: Option<PathBuf>,
+    /// Save the flight as a rerun recording (`.rrd`; open with `rerun FILE`).
+    #[arg(long, value_name = "RRD")]
+    pub rrd: Option<PathBuf>,
+    /// Stream the flight to a running rerun viewer (default URL: the viewer's own default).
+    #[arg(long, value_name = "URL", num_args = 0..=1, default_missing_value = "")]
+    pub connect: Option<String>,
     /// No progress line.
     #[arg(long)]
     pub quiet: bool,
@@ -210,12 +216,13 @@ impl WithAircraft for &SimulateArgs {
             traj.write_csv(std::io::BufWriter::new(f))
                 .map_err(|e| CliError::Runtime(format!("--out: writing {}: {e}", p.display())))?;
         }
+        let recorded = crate::record::write(&traj, self.rrd.as_deref(), self.connect.as_deref())?;
         if let Some(e) = record_err {
             return Err(CliError::Runtime(format!("recording outputs: {e}")));
         }
         let steps = result.map_err(|e| CliError::Runtime(format!("simulation stopped: {e}")))?;
         Ok(format!(
-            "start: {start}\n{}",
+            "start: {start}\n{}{recorded}",
             summary(&sim, &traj, steps, dt, integrator, wall, self.out.as_ref())
         ))
     }
