@@ -411,3 +411,53 @@ fn simulate_writes_the_documented_csv_and_a_summary() {
     );
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+#[test]
+fn linearize_transfer_function_poles_are_the_partition_modes() {
+    let v = json_of(&acsim(&[
+        "linearize",
+        "--transfer",
+        "elevator_deg:q_rps",
+        "--json",
+    ]));
+    let tf = &v["transfer_functions"][0];
+    assert_eq!(tf["model"], "longitudinal");
+    let poles: Vec<(f64, f64)> = tf["poles"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|p| (p[0].as_f64().unwrap(), p[1].as_f64().unwrap()))
+        .collect();
+    let roots: Vec<(f64, f64)> = v["longitudinal"]["modes"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .flat_map(|m| m["eigenvalues"].as_array().unwrap().clone())
+        .map(|p| (p[0].as_f64().unwrap(), p[1].as_f64().unwrap()))
+        .collect();
+    assert_eq!(poles.len(), 5);
+    for (re, im) in &poles {
+        assert!(
+            roots
+                .iter()
+                .any(|(r, i)| (r - re).abs() < 1e-9 && (i - im).abs() < 1e-9),
+            "pole {re}+{im}j"
+        );
+    }
+    // Monic denominator of degree 5; numerator of lower degree.
+    assert_eq!(tf["denominator"].as_array().unwrap().len(), 6);
+    assert_eq!(tf["denominator"][0].as_f64().unwrap(), 1.0);
+    assert!(tf["numerator"].as_array().unwrap().len() <= 5);
+    assert_eq!(
+        acsim(&["linearize", "--transfer", "elevator_deg"])
+            .status
+            .code(),
+        Some(2)
+    );
+    assert_eq!(
+        acsim(&["linearize", "--transfer", "flaps:q_rps"])
+            .status
+            .code(),
+        Some(2)
+    );
+}

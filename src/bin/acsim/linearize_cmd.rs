@@ -2,6 +2,7 @@
 
 use acsim::linearize::{linearize, LinearModel, DEFAULT_REL_STEP};
 use acsim::modes::{label_from_partitions, modes, Mode};
+use acsim::transfer::{transfer_function, TransferFunction};
 use acsim::Trim;
 use clap::Args;
 use serde_json::{json, Value};
@@ -26,9 +27,57 @@ pub struct LinearizeArgs {
     /// Central-difference step relative to max(|value|, 1).
     #[arg(long, default_value_t = DEFAULT_REL_STEP, allow_hyphen_values = true)]
     pub rel_step: f64,
+    /// Transfer function INPUT:OUTPUT (e.g. `elevator_deg:q_rps`), repeatable; taken from the
+    /// partition holding both, else from the full model.
+    #[arg(long = "transfer", value_name = "INPUT:OUTPUT")]
+    pub transfer: Vec<String>,
     /// Print JSON.
     #[arg(long)]
     pub json: bool,
+}
+
+fn complex_list(v: &[nalgebra::Complex<f64>]) -> Value {
+    json!(v.iter().map(|l| [l.re, l.im]).collect::<Vec<_>>())
+}
+
+/// The requested transfer functions, each from the smallest model that holds the pair.
+fn transfer_functions(
+    specs: &[String],
+    full: &LinearModel,
+    parts: &[(&str, LinearModel, Vec<Mode>)],
+) -> Result<Vec<(String, TransferFunction)>, CliError> {
+    let mut out = Vec::new();
+    for spec in specs {
+        let Some((input, output)) = spec.split_once(':') else {
+            return Err(CliError::usage(
+                "--transfer",
+                format!("`{spec}`: expected INPUT:OUTPUT"),
+            ));
+        };
+        let (model_name, model) = parts
+            .iter()
+            .find(|(_, m, _)| {
+                m.index("input", input).is_some() && m.index("output", output).is_some()
+            })
+            .map(|(n, m, _)| (n.to_string(), m))
+            .unwrap_or(("full".to_string(), full));
+        let tf = transfer_function(model, input, output)
+            .map_err(|e| CliError::usage("--transfer", e.to_string()))?;
+        out.push((model_name, tf));
+    }
+    Ok(out)
+}
+
+fn tf_json(model: &str, tf: &TransferFunction) -> Value {
+    json!({
+        "input": tf.input,
+        "output": tf.output,
+        "model": model,
+        "numerator": tf.numerator,
+        "denominator": tf.denominator,
+        "zeros": complex_list(&tf.zeros),
+        "poles": complex_list(&tf.poles),
+    })
 }
 
 fn matrix(m: &nalgebra::DMatrix<f64>) -> Value {
@@ -43,7 +92,7 @@ fn mode_json(m: &Mode) -> Value {
     let finite = |v: Option<f64>| v.filter(|x| x.is_finite());
     json!({
         "name": m.name.as_str(),
-        "eigenvalues": m.eigenvalues.iter().map(|l| [l.re, l.im]).collect::<Vec<_>>(),
+        "eigenvalues": complex_list(&m.eigenvalues),
         "wn_rps": m.wn_rps,
         "zeta": m.zeta,
         "time_constant_s": finite(m.time_constant_s),
@@ -103,8 +152,16 @@ impl WithAircraft for &LinearizeArgs {
         // Full-model roots match the partitions' up to the couplings the partitions drop
         // (altitude through density and thrust): a 10 % tolerance identifies them.
         let full_modes = label_from_partitions(&full, &part_modes, 0.1);
+        let tfs = transfer_functions(&self.transfer, &full, &parts)?;
         if !self.json {
-            return Ok(text_report(&full, &full_modes, &parts));
+            let mut s = text_report(&full, &full_modes, &parts);
+            for (model, tf) in &tfs {
+                s += &format!(
+                    "transfer {} -> {} ({model}):\n  numerator   {:?}\n  denominator {:?}\n  zeros {:?}\n  poles {:?}\n",
+                    tf.input, tf.output, tf.numerator, tf.denominator, tf.zeros, tf.poles
+                );
+            }
+            return Ok(s);
         }
         if let Value::Object(m) = model_json(&full, &full_modes) {
             out.extend(m);
@@ -113,6 +170,12 @@ impl WithAircraft for &LinearizeArgs {
             out.insert(name.to_string(), model_json(sub, m));
         }
         out.insert("trim".into(), trim);
+        if !tfs.is_empty() {
+            out.insert(
+                "transfer_functions".into(),
+                Value::Array(tfs.iter().map(|(m, tf)| tf_json(m, tf)).collect()),
+            );
+        }
         Ok(Value::Object(out).to_string())
     }
 }
