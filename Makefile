@@ -17,13 +17,18 @@ FEATURES := --features rerun
 # Keep rerun quiet and local in builds, demos and tests.
 export RERUN_ANALYTICS := 0
 
-.PHONY: help venv build demo test lint cargo-test pytest bench clean
+FMU_DIR := $(TARGET_DIR)/fmu
+FMU := $(FMU_DIR)/F16.fmu
+
+.PHONY: help venv build wheel fmu model-description libclang demo test lint cargo-test pytest bench clean
 
 help:
 	@echo "make demo   - build, trim the F-16 and fly the demo scenario (CSV, PNG, .rrd in $(OUT)/)"
 	@echo "make test   - rustfmt, clippy, cargo tests, the demo and the pytest checks"
-	@echo "make bench  - criterion benchmarks (derivative, RK4 step, 60 s flight, trim, linearize)"
+	@echo "make fmu    - package $(FMU_DIR)/F16.fmu and Transport.fmu (FMI 2.0 Co-Simulation)"
+	@echo "make bench  - benchmarks: core, analysis, recording, FMU DoStep (criterion + fmpy script)"
 	@echo "make venv   - the project's Python environment ($(VENV), pinned by requirements.txt)"
+	@echo "make wheel  - build the Python package (env/) and install it into $(VENV)"
 
 $(VENV)/.installed: requirements.txt
 	$(PYTHON) -m venv $(VENV)
@@ -32,10 +37,34 @@ $(VENV)/.installed: requirements.txt
 
 venv: $(VENV)/.installed
 
+# The Python package (env/): an abi3 wheel built by maturin, installed into the venv.
+ENV_SRC := $(shell find env/src env/python -type f -not -name '*.so' -not -path '*/__pycache__/*') env/Cargo.toml env/pyproject.toml
+$(VENV)/.acsim-wheel: $(VENV)/.installed $(ENV_SRC)
+	rm -rf $(TARGET_DIR)/wheels
+	$(VENV)/bin/maturin build --release -m env/Cargo.toml -o $(TARGET_DIR)/wheels --interpreter $(PY)
+	$(VENV)/bin/pip install --quiet --disable-pip-version-check --force-reinstall --no-deps $(TARGET_DIR)/wheels/acsim-*.whl
+	touch $@
+
+wheel: $(VENV)/.acsim-wheel
+
 build:
 	$(CARGO) build --release $(FEATURES)
 
-demo: build venv
+# bindgen in the `fmi` crate (the FMU importer test, a dev-dependency of fmu/) needs libclang.
+libclang:
+	@ls /usr/lib/llvm-*/lib/libclang.so* >/dev/null 2>&1 || ldconfig -p | grep -q 'libclang.*\.so' || \
+	    { echo "installing libclang-dev"; apt-get update -qq && apt-get install -y -qq libclang-dev; }
+
+# target/fmu/F16.fmu and Transport.fmu (FMI 2.0 CS, linux64; release library with the recorder).
+fmu:
+	$(CARGO) build --release -p acsim-fmu --features rerun
+	$(TARGET_DIR)/release/package-fmu --out $(FMU_DIR)
+
+# Regenerate the checked-in modelDescription.xml from the FMU's variable table.
+model-description:
+	$(CARGO) run -q -p acsim-fmu --bin package-fmu -- --model-description
+
+demo: build venv fmu
 	mkdir -p $(OUT)
 	# xcg = 0.3: statically stable (at 0.35 the open-loop F-16 diverges in pitch, root +0.1/s).
 	$(BIN) simulate --aircraft f16 --xcg 0.3 --vt-fps 600 --alt-ft 10000 \
@@ -44,27 +73,36 @@ demo: build venv
 	    --out $(OUT)/flight.csv --rrd $(OUT)/flight.rrd
 	$(PY) demo/plot_flight.py $(OUT)/flight.csv $(OUT)/flight.png \
 	    --title "acsim F-16: 600 ft/s, 10 000 ft, doublet, turn and roll"
+	# The same scenario through the FMU under fmpy, plotted against the native run.
+	$(PY) fmu/demo_fmpy.py --fmu $(FMU) --native $(OUT)/flight.csv --schedule demo/scenario.csv \
+	    --csv $(OUT)/fmu_flight.csv --rrd $(OUT)/fmu_flight.rrd --png $(OUT)/fmu_vs_native.png
 	@echo
 	@echo "demo outputs:"
 	@echo "  $(OUT)/flight.csv   trajectory (t_s, states, controls, outputs)"
 	@echo "  $(OUT)/flight.png   plots of the key variables"
 	@echo "  $(OUT)/flight.rrd   rerun recording: open with '$(VENV)/bin/rerun $(OUT)/flight.rrd'"
 	@echo "                      (or any rerun viewer >= 0.36: pip install rerun-sdk)"
+	@echo "  $(OUT)/fmu_vs_native.png, fmu_flight.{csv,rrd}   the same flight through $(FMU) under fmpy"
 
 test: lint cargo-test pytest
 
-lint:
+lint: libclang
 	$(CARGO) fmt --all --check
 	$(CARGO) clippy --workspace --all-targets $(FEATURES) -- -D warnings
 
-cargo-test:
-	$(CARGO) test --workspace $(FEATURES)
+cargo-test: libclang fmu
+	ACSIM_FMU=$(FMU) $(CARGO) test --workspace $(FEATURES)
 
-pytest: demo
+pytest: demo $(VENV)/.acsim-wheel
 	$(PY) -m pytest -q tests/python
+	ACSIM_RRD=$(OUT)/fmu_flight.rrd ACSIM_CSV=$(OUT)/fmu_flight.csv $(PY) -m pytest -q tests/python/test_rrd.py
+	$(PY) -m mypy.stubtest acsim._core
 
-bench:
+bench: fmu build venv
 	$(CARGO) bench --bench core --bench analysis
+	$(CARGO) bench --features rerun --bench recording
+	$(CARGO) bench -p acsim-fmu --bench do_step
+	$(PY) fmu/bench_fmpy.py --fmu $(FMU) --acsim $(BIN)
 
 clean:
 	rm -rf $(OUT) $(VENV)

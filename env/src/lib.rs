@@ -1,2 +1,49 @@
-//! Python bindings of the acsim core (native module `acsim._core`; see `issues show 6`).
+//! Python bindings of the acsim core: the private native module `acsim._core`, re-exported
+//! by the pure-Python package `acsim` (`env/python/acsim/`).
+//!
+//! The bindings are thin: each function extracts its arguments, calls the core with the GIL
+//! released (`py.detach`) and converts the result; core errors become Python exceptions in one
+//! place ([`errors`]). The task logic of the Gymnasium envs — observation, reward,
+//! termination, reset sampling — is plain Rust in [`tasks`], shared by the single env and the
+//! native vector env.
 #![warn(missing_docs)]
+
+pub mod envs;
+pub mod errors;
+pub mod model;
+pub mod recorder;
+pub mod tasks;
+
+use acsim::f16_model::{CONTROL_INFO, OUTPUT_INFO, STATE_INFO};
+use pyo3::prelude::*;
+
+fn names(info: &[acsim::VarInfo]) -> Vec<&'static str> {
+    info.iter().map(|v| v.name).collect()
+}
+
+/// The native module `acsim._core`.
+#[pymodule]
+fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
+    m.add_class::<model::PyF16>()?;
+    m.add_class::<model::PyTrimResult>()?;
+    m.add_class::<model::PyLinearModel>()?;
+    m.add_class::<model::PySimulation>()?;
+    m.add_class::<model::PyTrajectory>()?;
+    m.add_class::<envs::PyTask>()?;
+    m.add_class::<envs::PyTaskBatch>()?;
+    m.add_function(wrap_pyfunction!(envs::task_layout, m)?)?;
+    m.add("STATE_NAMES", names(&STATE_INFO))?;
+    m.add("CONTROL_NAMES", names(&CONTROL_INFO))?;
+    m.add("OUTPUT_NAMES", names(&OUTPUT_INFO))?;
+    m.add(
+        "STATE_UNITS",
+        STATE_INFO.iter().map(|v| v.unit).collect::<Vec<_>>(),
+    )?;
+    m.add("N_RANDOM", tasks::N_RANDOM)?;
+    m.add("N_ACTIONS", tasks::N_ACTIONS)?;
+    m.add("OBS_CLIP", tasks::OBS_CLIP)?;
+    m.add("TERMINATION_REASONS", tasks::REASON_NAMES.to_vec())?;
+    m.add("HAS_RERUN", recorder::AVAILABLE)?;
+    m.add("__version__", env!("CARGO_PKG_VERSION"))?;
+    Ok(())
+}

@@ -209,7 +209,14 @@ def test_static_scene(chunks, flight) -> None:
 def test_events_are_text_log_rows_on_the_timeline(chunks, flight) -> None:
     batches = entity(chunks, "/events")
     if not batches:
-        pytest.skip("this flight had no events")
+        # No event rows is right only if the flight never left the F-16's data envelope.
+        deg = flight["alpha_rad"] * DEG_PER_RAD
+        assert deg.min() >= -10.0 and deg.max() <= 45.0
+        assert np.abs(flight["beta_rad"] * DEG_PER_RAD).max() <= 30.0
+        for name, limit in (("elevator_deg", 25.0), ("aileron_deg", 21.5), ("rudder_deg", 30.0)):
+            assert np.abs(flight[name]).max() <= limit, name
+        assert flight["alt_ft"].min() >= -1000.0
+        return
     t_ns, texts = series(chunks, "/events", "TextLog:text")
     t_end = round(flight["t_s"][-1] * 1e9)
     assert all(0 <= t <= t_end for t in t_ns)

@@ -1,0 +1,215 @@
+"""Type stubs of the native module ``acsim._core`` (checked with ``mypy.stubtest``)."""
+
+from os import PathLike
+from typing import Any, Optional, Union, final
+
+import numpy as np
+import numpy.typing as npt
+
+_F64 = npt.NDArray[np.float64]
+_F32 = npt.NDArray[np.float32]
+_Bool = npt.NDArray[np.bool_]
+_Path = Union[str, PathLike[str]]
+
+STATE_NAMES: list[str]
+CONTROL_NAMES: list[str]
+OUTPUT_NAMES: list[str]
+STATE_UNITS: list[str]
+N_RANDOM: int
+N_ACTIONS: int
+OBS_CLIP: float
+TERMINATION_REASONS: list[str]
+HAS_RERUN: bool
+__version__: str
+__all__ = [
+    "CONTROL_NAMES",
+    "F16",
+    "HAS_RERUN",
+    "LinearModel",
+    "N_ACTIONS",
+    "N_RANDOM",
+    "OBS_CLIP",
+    "OUTPUT_NAMES",
+    "STATE_NAMES",
+    "STATE_UNITS",
+    "Simulation",
+    "TERMINATION_REASONS",
+    "Task",
+    "TaskBatch",
+    "Trajectory",
+    "TrimResult",
+    "__version__",
+    "task_layout",
+]
+
+def task_layout(task: str) -> tuple[list[str], list[str], list[str]]: ...
+@final
+class F16:
+    state_names: list[str]
+    control_names: list[str]
+    output_names: list[str]
+    def __new__(cls, xcg: float = 0.35) -> F16: ...
+    @property
+    def xcg(self) -> float: ...
+    def derivatives(self, state: _F64, controls: _F64) -> tuple[_F64, _F64]: ...
+    def trim(
+        self,
+        vt_fps: float = 502.0,
+        alt_ft: float = 0.0,
+        gamma_rad: float = 0.0,
+        psi_rad: float = 0.0,
+        *,
+        turn_rate_rps: Optional[float] = None,
+        pull_up_rate_rps: Optional[float] = None,
+        roll_rate_rps: Optional[float] = None,
+        allow_extrapolation: bool = False,
+    ) -> TrimResult: ...
+    def linearize(self, state: _F64, controls: _F64, rel_step: float = 1e-05) -> LinearModel: ...
+
+@final
+class TrimResult:
+    @property
+    def state(self) -> _F64: ...
+    @property
+    def controls(self) -> _F64: ...
+    @property
+    def outputs(self) -> _F64: ...
+    @property
+    def residual(self) -> float: ...
+    @property
+    def iterations(self) -> int: ...
+    @property
+    def kind(self) -> str: ...
+
+@final
+class LinearModel:
+    partition_names: list[str]
+    @property
+    def a(self) -> _F64: ...
+    @property
+    def b(self) -> _F64: ...
+    @property
+    def c(self) -> _F64: ...
+    @property
+    def d(self) -> _F64: ...
+    @property
+    def state_names(self) -> list[str]: ...
+    @property
+    def input_names(self) -> list[str]: ...
+    @property
+    def output_names(self) -> list[str]: ...
+    def partition(self, name: str) -> LinearModel: ...
+    def select(self, states: list[str], inputs: list[str], outputs: list[str]) -> LinearModel: ...
+
+@final
+class Simulation:
+    def __new__(
+        cls,
+        aircraft: F16,
+        state: _F64,
+        controls: _F64,
+        *,
+        t0_s: float = 0.0,
+        integrator: str = "rk4",
+        max_step_s: float = 0.01,
+    ) -> Simulation: ...
+    @property
+    def time_s(self) -> float: ...
+    @property
+    def ended(self) -> bool: ...
+    @property
+    def events(self) -> list[str]: ...
+    def get_state(self) -> _F64: ...
+    def set_state(self, state: _F64) -> None: ...
+    def get_controls(self) -> _F64: ...
+    def set_controls(self, controls: _F64) -> None: ...
+    def step(self, dt_s: float) -> bool: ...
+    def run(self, duration_s: float, dt_s: float, controls: Optional[_F64] = None) -> Trajectory: ...
+
+@final
+class Trajectory:
+    def __len__(self) -> int: ...
+    @property
+    def t_s(self) -> _F64: ...
+    @property
+    def states(self) -> _F64: ...
+    @property
+    def controls(self) -> _F64: ...
+    @property
+    def outputs(self) -> _F64: ...
+    @property
+    def column_names(self) -> list[str]: ...
+    @property
+    def events(self) -> list[str]: ...
+    def column(self, name: str) -> _F64: ...
+    def to_csv(self) -> str: ...
+    def save_rrd(self, path: _Path, application_id: str = "acsim") -> None: ...
+
+@final
+class Task:
+    def __new__(
+        cls,
+        task: str,
+        *,
+        agent_hz: float = 10.0,
+        sim_hz: float = 100.0,
+        xcg: float = 0.3,
+        trim_vt_fps: float = 500.0,
+        trim_alt_ft: float = 10000.0,
+        reset_noise_scale: float = 1.0,
+    ) -> Task: ...
+    def reset(self, rand: _F64, options: Optional[dict[str, Any]] = None) -> tuple[_F32, dict[str, Any]]: ...
+    def step(self, action: _F32) -> tuple[_F32, float, bool, dict[str, Any]]: ...
+    def start_recording(self, path: _Path) -> None: ...
+    def stop_recording(self) -> None: ...
+    @property
+    def name(self) -> str: ...
+    @property
+    def dt_s(self) -> float: ...
+    @property
+    def trim_state(self) -> _F64: ...
+    @property
+    def trim_controls(self) -> _F64: ...
+    @property
+    def trim_action(self) -> _F32: ...
+    @property
+    def steps(self) -> int: ...
+
+@final
+class TaskBatch:
+    def __new__(
+        cls,
+        task: str,
+        rand: _F64,
+        *,
+        max_episode_steps: Optional[int] = None,
+        num_threads: int = 1,
+        agent_hz: float = 10.0,
+        sim_hz: float = 100.0,
+        xcg: float = 0.3,
+        trim_vt_fps: float = 500.0,
+        trim_alt_ft: float = 10000.0,
+        reset_noise_scale: float = 1.0,
+    ) -> TaskBatch: ...
+    def reset(
+        self,
+        rand: _F64,
+        obs: _F32,
+        info: _F64,
+        mask: Optional[_Bool] = None,
+        options: Optional[dict[str, Any]] = None,
+    ) -> None: ...
+    def step(
+        self,
+        actions: _F32,
+        rand: _F64,
+        obs: _F32,
+        reward: _F64,
+        terminated: _Bool,
+        truncated: _Bool,
+        info: _F64,
+    ) -> None: ...
+    @property
+    def prev_done(self) -> _Bool: ...
+    def states(self) -> _F64: ...
+    def __len__(self) -> int: ...

@@ -1,0 +1,749 @@
+//! The 34 FMI 2.0 Co-Simulation functions. Each is a one-line forward to a safe method of
+//! [`Slave`], run by [`call`]: NULL/foreign instance check, `catch_unwind` (a panic becomes
+//! `fmi2Fatal` and the instance enters *Error*), the state-machine check, and the one error
+//! path that logs the message and returns the status.
+#![allow(clippy::missing_safety_doc)]
+
+use core::ffi::{c_char, c_int, c_void, CStr};
+use std::panic::{catch_unwind, AssertUnwindSafe};
+
+use acsim::{Transport, F16};
+
+use crate::error::FmuError;
+use crate::ffi::*;
+use crate::instance::{Instance, Slave};
+use crate::logger::{Category, Logger};
+use crate::model_description::{self, Kind};
+use crate::serialize::SavedState;
+use crate::state_machine::{check, Function as Fun};
+
+/// The names of the exported functions (`nm -D` must show exactly these).
+pub const EXPORTED: [&str; 34] = [
+    "fmi2GetTypesPlatform",
+    "fmi2GetVersion",
+    "fmi2SetDebugLogging",
+    "fmi2Instantiate",
+    "fmi2FreeInstance",
+    "fmi2SetupExperiment",
+    "fmi2EnterInitializationMode",
+    "fmi2ExitInitializationMode",
+    "fmi2Terminate",
+    "fmi2Reset",
+    "fmi2GetReal",
+    "fmi2GetInteger",
+    "fmi2GetBoolean",
+    "fmi2GetString",
+    "fmi2SetReal",
+    "fmi2SetInteger",
+    "fmi2SetBoolean",
+    "fmi2SetString",
+    "fmi2GetFMUstate",
+    "fmi2SetFMUstate",
+    "fmi2FreeFMUstate",
+    "fmi2SerializedFMUstateSize",
+    "fmi2SerializeFMUstate",
+    "fmi2DeSerializeFMUstate",
+    "fmi2GetDirectionalDerivative",
+    "fmi2SetRealInputDerivatives",
+    "fmi2GetRealOutputDerivatives",
+    "fmi2DoStep",
+    "fmi2CancelStep",
+    "fmi2GetStatus",
+    "fmi2GetRealStatus",
+    "fmi2GetIntegerStatus",
+    "fmi2GetBooleanStatus",
+    "fmi2GetStringStatus",
+];
+
+const COMPONENT_MAGIC: u64 = u64::from_le_bytes(*b"acsimFMU");
+const STATE_MAGIC: u64 = u64::from_le_bytes(*b"acsimFST");
+
+/// What an `fmi2Component` points to.
+struct Component {
+    magic: u64,
+    slave: Box<dyn Slave>,
+}
+
+/// What an `fmi2FMUstate` points to.
+struct StateBox {
+    magic: u64,
+    saved: SavedState,
+}
+
+type R = Result<Fmi2Status, FmuError>;
+
+fn panic_text(p: &(dyn std::any::Any + Send)) -> String {
+    p.downcast_ref::<&str>()
+        .map(|s| s.to_string())
+        .or_else(|| p.downcast_ref::<String>().cloned())
+        .unwrap_or_else(|| "unknown panic".into())
+}
+
+/// Run `body` on the instance `c` as function `f`.
+fn call(c: Fmi2Component, f: Fun, body: impl FnOnce(&mut dyn Slave) -> R) -> Fmi2Status {
+    // SAFETY: `c` is NULL or was returned by fmi2Instantiate and not yet freed (the
+    // importer's obligation); the magic number catches NULL-adjacent mistakes.
+    let Some(comp) =
+        (unsafe { (c as *mut Component).as_mut() }).filter(|k| k.magic == COMPONENT_MAGIC)
+    else {
+        return Fmi2Status::Error;
+    };
+    let slave = &mut *comp.slave;
+    let result = catch_unwind(AssertUnwindSafe(|| {
+        check(f, slave.machine())?;
+        body(&mut *slave)
+    }));
+    let report = catch_unwind(AssertUnwindSafe(|| match result {
+        Ok(Ok(s)) => s,
+        Ok(Err(e)) => {
+            let s = e.status();
+            slave
+                .logger()
+                .log(s, Category::for_status(s), &e.to_string());
+            s
+        }
+        Err(p) => {
+            slave.poison();
+            let msg = format!(
+                "{}: internal error (caught panic: {}); the instance is now in state Error",
+                f.name(),
+                panic_text(&*p)
+            );
+            slave
+                .logger()
+                .log(Fmi2Status::Fatal, Category::StatusFatal, &msg);
+            Fmi2Status::Fatal
+        }
+    }));
+    report.unwrap_or(Fmi2Status::Fatal)
+}
+
+unsafe fn slice<'a, T>(
+    p: *const T,
+    n: usize,
+    function: &'static str,
+    arg: &'static str,
+) -> Result<&'a [T], FmuError> {
+    match (n, p.is_null()) {
+        (0, _) => Ok(&[]),
+        (_, true) => Err(FmuError::NullPointer { function, arg }),
+        // SAFETY: the importer passes `n` valid elements at `p` (FMI 2.0 calling convention).
+        _ => Ok(unsafe { core::slice::from_raw_parts(p, n) }),
+    }
+}
+
+unsafe fn slice_mut<'a, T>(
+    p: *mut T,
+    n: usize,
+    function: &'static str,
+    arg: &'static str,
+) -> Result<&'a mut [T], FmuError> {
+    match (n, p.is_null()) {
+        (0, _) => Ok(&mut []),
+        (_, true) => Err(FmuError::NullPointer { function, arg }),
+        // SAFETY: as for `slice`, writable.
+        _ => Ok(unsafe { core::slice::from_raw_parts_mut(p, n) }),
+    }
+}
+
+unsafe fn out<'a, T>(
+    p: *mut T,
+    function: &'static str,
+    arg: &'static str,
+) -> Result<&'a mut T, FmuError> {
+    // SAFETY: NULL or a valid pointer to one T, from the importer.
+    unsafe { p.as_mut() }.ok_or(FmuError::NullPointer { function, arg })
+}
+
+unsafe fn string(p: Fmi2String) -> Option<String> {
+    // SAFETY: NULL or a NUL-terminated string, from the importer.
+    (!p.is_null()).then(|| unsafe { CStr::from_ptr(p) }.to_string_lossy().into_owned())
+}
+
+unsafe fn strings(
+    p: *const Fmi2String,
+    n: usize,
+    function: &'static str,
+    arg: &'static str,
+) -> Result<Vec<String>, FmuError> {
+    let ptrs = unsafe { slice(p, n, function, arg) }?;
+    ptrs.iter()
+        .map(|s| unsafe { string(*s) }.ok_or(FmuError::NullPointer { function, arg }))
+        .collect()
+}
+
+unsafe fn saved<'a>(s: Fmi2FmuState, function: &'static str) -> Result<&'a SavedState, FmuError> {
+    // SAFETY: NULL or a state this library allocated (checked by its magic number).
+    match unsafe { (s as *const StateBox).as_ref() } {
+        Some(b) if b.magic == STATE_MAGIC => Ok(&b.saved),
+        Some(_) => Err(FmuError::InvalidArgument {
+            function,
+            problem: "FMUstate was not made by this FMU".into(),
+        }),
+        None => Err(FmuError::NullPointer {
+            function,
+            arg: "FMUstate",
+        }),
+    }
+}
+
+/// Store `st` in `*slot`, reusing the state already there if it is ours.
+unsafe fn put_state(slot: *mut Fmi2FmuState, st: SavedState, function: &'static str) -> R {
+    let slot = unsafe { out(slot, function, "FMUstate") }?;
+    // SAFETY: as in `saved`.
+    match unsafe { (*slot as *mut StateBox).as_mut() } {
+        Some(b) if b.magic == STATE_MAGIC => b.saved = st,
+        _ => {
+            *slot = Box::into_raw(Box::new(StateBox {
+                magic: STATE_MAGIC,
+                saved: st,
+            })) as Fmi2FmuState
+        }
+    }
+    Ok(Fmi2Status::Ok)
+}
+
+unsafe fn free_state(slot: *mut Fmi2FmuState) -> R {
+    // SAFETY: NULL, or a pointer to NULL or to a state this library allocated.
+    if let Some(slot) = unsafe { slot.as_mut() } {
+        if let Some(b) = unsafe { (*slot as *mut StateBox).as_mut() } {
+            if b.magic != STATE_MAGIC {
+                return Err(FmuError::InvalidArgument {
+                    function: "fmi2FreeFMUstate",
+                    problem: "FMUstate was not made by this FMU".into(),
+                });
+            }
+            b.magic = 0;
+            drop(unsafe { Box::from_raw(b as *mut StateBox) });
+        }
+        *slot = core::ptr::null_mut();
+    }
+    Ok(Fmi2Status::Ok)
+}
+
+fn serialize(s: &SavedState, function: &'static str) -> Result<Vec<u8>, FmuError> {
+    s.to_bytes()
+        .map_err(|source| FmuError::State { function, source })
+}
+
+unsafe fn write_bytes(bytes: &[u8], dst: *mut Fmi2Byte, size: usize) -> R {
+    const F: &str = "fmi2SerializeFMUstate";
+    if size < bytes.len() {
+        return Err(FmuError::InvalidArgument {
+            function: F,
+            problem: format!(
+                "size = {size}, but the state needs {} bytes (fmi2SerializedFMUstateSize)",
+                bytes.len()
+            ),
+        });
+    }
+    let dst = unsafe { slice_mut(dst as *mut u8, bytes.len(), F, "serializedState") }?;
+    dst.copy_from_slice(bytes);
+    Ok(Fmi2Status::Ok)
+}
+
+unsafe fn instantiate(
+    name: Fmi2String,
+    fmu_type: Fmi2Type,
+    guid: Fmi2String,
+    functions: *const Fmi2CallbackFunctions,
+    logging_on: Fmi2Boolean,
+) -> Fmi2Component {
+    // SAFETY: NULL or the importer's callback struct, valid for the instance's life.
+    let cb = unsafe { functions.as_ref() }.copied();
+    let name = unsafe { string(name) }.unwrap_or_default();
+    let log = Logger::new(
+        cb.and_then(|c| c.logger),
+        cb.map_or(core::ptr::null_mut(), |c| c.component_environment),
+        &name,
+        logging_on != 0,
+    );
+    let fail = |msg: String| {
+        log.log(
+            Fmi2Status::Error,
+            Category::StatusError,
+            &format!("fmi2Instantiate: {msg}"),
+        );
+        core::ptr::null_mut()
+    };
+    if name.trim().is_empty() {
+        return fail("instanceName must not be NULL or empty".into());
+    }
+    if fmu_type != FMI2_CO_SIMULATION {
+        return fail(format!(
+            "fmuType = {fmu_type}: this FMU supports Co-Simulation (fmi2CoSimulation = 1) only"
+        ));
+    }
+    let guid = unsafe { string(guid) }.unwrap_or_default();
+    let Some(model) = model_description::all()
+        .into_iter()
+        .find(|m| m.guid == guid)
+    else {
+        let known: Vec<String> = model_description::all()
+            .iter()
+            .map(|m| format!("{} {}", m.identifier, m.guid))
+            .collect();
+        return fail(format!("fmuGUID {guid:?} matches none of this library's models ({}): the modelDescription.xml and the binary are from different builds", known.join(", ")));
+    };
+    let slave: Box<dyn Slave> = match model.kind {
+        Kind::F16 => Box::new(Instance::<F16>::new(log)),
+        Kind::Transport => Box::new(Instance::<Transport>::new(log)),
+    };
+    Box::into_raw(Box::new(Component {
+        magic: COMPONENT_MAGIC,
+        slave,
+    })) as Fmi2Component
+}
+
+// ---- the 34 functions ----
+
+/// `fmi2GetTypesPlatform`.
+#[no_mangle]
+pub extern "C" fn fmi2GetTypesPlatform() -> *const c_char {
+    TYPES_PLATFORM.as_ptr()
+}
+
+/// `fmi2GetVersion`.
+#[no_mangle]
+pub extern "C" fn fmi2GetVersion() -> *const c_char {
+    VERSION.as_ptr()
+}
+
+/// `fmi2SetDebugLogging`.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2SetDebugLogging(
+    c: Fmi2Component,
+    on: Fmi2Boolean,
+    n: usize,
+    categories: *const Fmi2String,
+) -> Fmi2Status {
+    call(c, Fun::SetDebugLogging, |s| {
+        s.set_debug_logging(
+            on != 0,
+            &unsafe { strings(categories, n, "fmi2SetDebugLogging", "categories") }?
+                .iter()
+                .map(String::as_str)
+                .collect::<Vec<_>>(),
+        )
+    })
+}
+
+/// `fmi2Instantiate`.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2Instantiate(
+    name: Fmi2String,
+    fmu_type: Fmi2Type,
+    guid: Fmi2String,
+    _resource_location: Fmi2String,
+    functions: *const Fmi2CallbackFunctions,
+    _visible: Fmi2Boolean,
+    logging_on: Fmi2Boolean,
+) -> Fmi2Component {
+    catch_unwind(|| unsafe { instantiate(name, fmu_type, guid, functions, logging_on) })
+        .unwrap_or(core::ptr::null_mut())
+}
+
+/// `fmi2FreeInstance`.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2FreeInstance(c: Fmi2Component) {
+    // SAFETY: NULL or an instance from fmi2Instantiate, not used again by the importer.
+    let _ = catch_unwind(|| match unsafe { (c as *mut Component).as_mut() } {
+        Some(k) if k.magic == COMPONENT_MAGIC => {
+            k.magic = 0;
+            drop(unsafe { Box::from_raw(k as *mut Component) })
+        }
+        _ => {}
+    });
+}
+
+/// `fmi2SetupExperiment`.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2SetupExperiment(
+    c: Fmi2Component,
+    _tolerance_defined: Fmi2Boolean,
+    _tolerance: Fmi2Real,
+    start: Fmi2Real,
+    stop_defined: Fmi2Boolean,
+    stop: Fmi2Real,
+) -> Fmi2Status {
+    call(c, Fun::SetupExperiment, |s| {
+        s.setup_experiment(start, (stop_defined != 0).then_some(stop))
+    })
+}
+
+/// `fmi2EnterInitializationMode`.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2EnterInitializationMode(c: Fmi2Component) -> Fmi2Status {
+    call(c, Fun::EnterInitializationMode, |s| {
+        s.enter_initialization_mode()
+    })
+}
+
+/// `fmi2ExitInitializationMode`.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2ExitInitializationMode(c: Fmi2Component) -> Fmi2Status {
+    call(c, Fun::ExitInitializationMode, |s| {
+        s.exit_initialization_mode()
+    })
+}
+
+/// `fmi2Terminate`.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2Terminate(c: Fmi2Component) -> Fmi2Status {
+    call(c, Fun::Terminate, |s| s.terminate())
+}
+
+/// `fmi2Reset`.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2Reset(c: Fmi2Component) -> Fmi2Status {
+    call(c, Fun::Reset, |s| s.reset())
+}
+
+/// `fmi2GetReal`.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetReal(
+    c: Fmi2Component,
+    vr: *const Fmi2ValueReference,
+    n: usize,
+    value: *mut Fmi2Real,
+) -> Fmi2Status {
+    call(c, Fun::GetReal, |s| {
+        s.get_real(unsafe { slice(vr, n, "fmi2GetReal", "vr") }?, unsafe {
+            slice_mut(value, n, "fmi2GetReal", "value")
+        }?)
+    })
+}
+
+/// `fmi2GetInteger`.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetInteger(
+    c: Fmi2Component,
+    vr: *const Fmi2ValueReference,
+    n: usize,
+    value: *mut Fmi2Integer,
+) -> Fmi2Status {
+    call(c, Fun::GetInteger, |s| {
+        s.get_integer(unsafe { slice(vr, n, "fmi2GetInteger", "vr") }?, unsafe {
+            slice_mut(value, n, "fmi2GetInteger", "value")
+        }?)
+    })
+}
+
+/// `fmi2GetBoolean`.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetBoolean(
+    c: Fmi2Component,
+    vr: *const Fmi2ValueReference,
+    n: usize,
+    value: *mut Fmi2Boolean,
+) -> Fmi2Status {
+    call(c, Fun::GetBoolean, |s| {
+        s.get_boolean(unsafe { slice(vr, n, "fmi2GetBoolean", "vr") }?, unsafe {
+            slice_mut(value, n, "fmi2GetBoolean", "value")
+        }?)
+    })
+}
+
+/// `fmi2GetString`.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetString(
+    c: Fmi2Component,
+    vr: *const Fmi2ValueReference,
+    n: usize,
+    value: *mut Fmi2String,
+) -> Fmi2Status {
+    call(c, Fun::GetString, |s| {
+        s.get_string(unsafe { slice(vr, n, "fmi2GetString", "vr") }?, unsafe {
+            slice_mut(value, n, "fmi2GetString", "value")
+        }?)
+    })
+}
+
+/// `fmi2SetReal`.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2SetReal(
+    c: Fmi2Component,
+    vr: *const Fmi2ValueReference,
+    n: usize,
+    value: *const Fmi2Real,
+) -> Fmi2Status {
+    call(c, Fun::SetReal, |s| {
+        s.set_real(unsafe { slice(vr, n, "fmi2SetReal", "vr") }?, unsafe {
+            slice(value, n, "fmi2SetReal", "value")
+        }?)
+    })
+}
+
+/// `fmi2SetInteger`.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2SetInteger(
+    c: Fmi2Component,
+    vr: *const Fmi2ValueReference,
+    n: usize,
+    value: *const Fmi2Integer,
+) -> Fmi2Status {
+    call(c, Fun::SetInteger, |s| {
+        s.set_integer(unsafe { slice(vr, n, "fmi2SetInteger", "vr") }?, unsafe {
+            slice(value, n, "fmi2SetInteger", "value")
+        }?)
+    })
+}
+
+/// `fmi2SetBoolean`.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2SetBoolean(
+    c: Fmi2Component,
+    vr: *const Fmi2ValueReference,
+    n: usize,
+    value: *const Fmi2Boolean,
+) -> Fmi2Status {
+    call(c, Fun::SetBoolean, |s| {
+        s.set_boolean(unsafe { slice(vr, n, "fmi2SetBoolean", "vr") }?, unsafe {
+            slice(value, n, "fmi2SetBoolean", "value")
+        }?)
+    })
+}
+
+/// `fmi2SetString`.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2SetString(
+    c: Fmi2Component,
+    vr: *const Fmi2ValueReference,
+    n: usize,
+    value: *const Fmi2String,
+) -> Fmi2Status {
+    call(c, Fun::SetString, |s| {
+        s.set_string(unsafe { slice(vr, n, "fmi2SetString", "vr") }?, &unsafe {
+            strings(value, n, "fmi2SetString", "value")
+        }?)
+    })
+}
+
+/// `fmi2GetFMUstate`.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetFMUstate(c: Fmi2Component, state: *mut Fmi2FmuState) -> Fmi2Status {
+    call(c, Fun::GetFmuState, |s| unsafe {
+        put_state(state, s.get_state()?, "fmi2GetFMUstate")
+    })
+}
+
+/// `fmi2SetFMUstate`.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2SetFMUstate(c: Fmi2Component, state: Fmi2FmuState) -> Fmi2Status {
+    call(c, Fun::SetFmuState, |s| {
+        s.set_state(unsafe { saved(state, "fmi2SetFMUstate") }?)
+    })
+}
+
+/// `fmi2FreeFMUstate`.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2FreeFMUstate(
+    c: Fmi2Component,
+    state: *mut Fmi2FmuState,
+) -> Fmi2Status {
+    call(c, Fun::FreeFmuState, |_| unsafe { free_state(state) })
+}
+
+/// `fmi2SerializedFMUstateSize`.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2SerializedFMUstateSize(
+    c: Fmi2Component,
+    state: Fmi2FmuState,
+    size: *mut usize,
+) -> Fmi2Status {
+    call(c, Fun::SerializedFmuStateSize, |_| {
+        *unsafe { out(size, "fmi2SerializedFMUstateSize", "size") }? = serialize(
+            unsafe { saved(state, "fmi2SerializedFMUstateSize") }?,
+            "fmi2SerializedFMUstateSize",
+        )?
+        .len();
+        Ok(Fmi2Status::Ok)
+    })
+}
+
+/// `fmi2SerializeFMUstate`.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2SerializeFMUstate(
+    c: Fmi2Component,
+    state: Fmi2FmuState,
+    bytes: *mut Fmi2Byte,
+    size: usize,
+) -> Fmi2Status {
+    call(c, Fun::SerializeFmuState, |_| unsafe {
+        write_bytes(
+            &serialize(
+                saved(state, "fmi2SerializeFMUstate")?,
+                "fmi2SerializeFMUstate",
+            )?,
+            bytes,
+            size,
+        )
+    })
+}
+
+/// `fmi2DeSerializeFMUstate`.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
+    c: Fmi2Component,
+    bytes: *const Fmi2Byte,
+    size: usize,
+    state: *mut Fmi2FmuState,
+) -> Fmi2Status {
+    call(c, Fun::DeSerializeFmuState, |s| unsafe {
+        put_state(
+            state,
+            s.decode_state(slice(
+                bytes as *const u8,
+                size,
+                "fmi2DeSerializeFMUstate",
+                "serializedState",
+            )?)?,
+            "fmi2DeSerializeFMUstate",
+        )
+    })
+}
+
+/// `fmi2GetDirectionalDerivative` (not provided: `providesDirectionalDerivative="false"`).
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetDirectionalDerivative(
+    c: Fmi2Component,
+    _u: *const Fmi2ValueReference,
+    _nu: usize,
+    _k: *const Fmi2ValueReference,
+    _nk: usize,
+    _dk: *const Fmi2Real,
+    _du: *mut Fmi2Real,
+) -> Fmi2Status {
+    call(c, Fun::GetDirectionalDerivative, |_| {
+        Err(FmuError::Unsupported {
+            function: "fmi2GetDirectionalDerivative",
+            reason: "providesDirectionalDerivative=\"false\"",
+        })
+    })
+}
+
+/// `fmi2SetRealInputDerivatives` (not supported: `canInterpolateInputs="false"`).
+#[no_mangle]
+pub unsafe extern "C" fn fmi2SetRealInputDerivatives(
+    c: Fmi2Component,
+    _vr: *const Fmi2ValueReference,
+    _n: usize,
+    _order: *const Fmi2Integer,
+    _value: *const Fmi2Real,
+) -> Fmi2Status {
+    call(c, Fun::SetRealInputDerivatives, |_| {
+        Err(FmuError::Unsupported {
+            function: "fmi2SetRealInputDerivatives",
+            reason: "canInterpolateInputs=\"false\": inputs are held constant over a step",
+        })
+    })
+}
+
+/// `fmi2GetRealOutputDerivatives` (first derivatives of the state outputs).
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetRealOutputDerivatives(
+    c: Fmi2Component,
+    vr: *const Fmi2ValueReference,
+    n: usize,
+    order: *const Fmi2Integer,
+    value: *mut Fmi2Real,
+) -> Fmi2Status {
+    const F: &str = "fmi2GetRealOutputDerivatives";
+    call(c, Fun::GetRealOutputDerivatives, |s| {
+        s.get_real_output_derivatives(
+            unsafe { slice(vr, n, F, "vr") }?,
+            unsafe { slice(order, n, F, "order") }?,
+            unsafe { slice_mut(value, n, F, "value") }?,
+        )
+    })
+}
+
+/// `fmi2DoStep`.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2DoStep(
+    c: Fmi2Component,
+    t: Fmi2Real,
+    h: Fmi2Real,
+    _no_set_fmu_state_prior: Fmi2Boolean,
+) -> Fmi2Status {
+    call(c, Fun::DoStep, |s| s.do_step(t, h))
+}
+
+/// `fmi2CancelStep` (steps are synchronous: never in progress, so always an error).
+#[no_mangle]
+pub unsafe extern "C" fn fmi2CancelStep(c: Fmi2Component) -> Fmi2Status {
+    call(c, Fun::CancelStep, |_| Ok(Fmi2Status::Ok))
+}
+
+/// `fmi2GetStatus` (`fmi2DoStepStatus`: the last step's status).
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetStatus(
+    c: Fmi2Component,
+    kind: Fmi2StatusKind,
+    value: *mut Fmi2Status,
+) -> Fmi2Status {
+    call(c, Fun::GetStatus, |s| {
+        *unsafe { out(value, "fmi2GetStatus", "value") }? = s.get_status(kind)?;
+        Ok(Fmi2Status::Ok)
+    })
+}
+
+/// `fmi2GetRealStatus` (`fmi2LastSuccessfulTime`).
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetRealStatus(
+    c: Fmi2Component,
+    kind: Fmi2StatusKind,
+    value: *mut Fmi2Real,
+) -> Fmi2Status {
+    call(c, Fun::GetRealStatus, |s| {
+        *unsafe { out(value, "fmi2GetRealStatus", "value") }? = s.get_real_status(kind)?;
+        Ok(Fmi2Status::Ok)
+    })
+}
+
+/// `fmi2GetIntegerStatus` (no integer status kinds exist in FMI 2.0).
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetIntegerStatus(
+    c: Fmi2Component,
+    kind: Fmi2StatusKind,
+    _value: *mut Fmi2Integer,
+) -> Fmi2Status {
+    call(c, Fun::GetIntegerStatus, |_| {
+        Err(FmuError::InvalidArgument {
+            function: "fmi2GetIntegerStatus",
+            problem: format!("status kind {kind}: FMI 2.0 defines no integer status"),
+        })
+    })
+}
+
+/// `fmi2GetBooleanStatus` (`fmi2Terminated`).
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetBooleanStatus(
+    c: Fmi2Component,
+    kind: Fmi2StatusKind,
+    value: *mut Fmi2Boolean,
+) -> Fmi2Status {
+    call(c, Fun::GetBooleanStatus, |s| {
+        *unsafe { out(value, "fmi2GetBooleanStatus", "value") }? =
+            s.get_boolean_status(kind)? as Fmi2Boolean;
+        Ok(Fmi2Status::Ok)
+    })
+}
+
+/// `fmi2GetStringStatus` (`fmi2PendingStatus` never applies: steps are synchronous).
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetStringStatus(
+    c: Fmi2Component,
+    kind: Fmi2StatusKind,
+    _value: *mut Fmi2String,
+) -> Fmi2Status {
+    call(c, Fun::GetStringStatus, |_| {
+        Err(FmuError::InvalidArgument {
+            function: "fmi2GetStringStatus",
+            problem: format!("status kind {kind}: no step is ever pending"),
+        })
+    })
+}
+
+#[allow(dead_code)]
+fn _assert_types(_: *mut c_void, _: c_int) {}

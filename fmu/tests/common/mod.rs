@@ -1,0 +1,212 @@
+//! Calls to the exported C functions as an importer makes them, for the integration tests
+//! and benchmarks (the rlib exposes the same `extern "C"` functions the `.so` exports).
+#![allow(dead_code)]
+
+use std::ffi::{c_char, c_void, CStr, CString};
+use std::sync::Mutex;
+
+use acsim_fmu::export::*;
+use acsim_fmu::ffi::*;
+use acsim_fmu::Model;
+
+/// A message received by [`collect_logger`].
+#[derive(Debug, Clone, PartialEq)]
+pub struct Message {
+    pub instance: String,
+    pub status: Fmi2Status,
+    pub category: String,
+    pub format: String,
+    pub text: String,
+}
+
+/// Messages of one instance.
+pub type Messages = Mutex<Vec<Message>>;
+
+/// A logger that stores what it receives in the `Messages` behind `env`. It is defined with
+/// the five fixed arguments plus the one `"%s"` argument the FMU passes; on x86-64 and
+/// AArch64 Linux that is call-compatible with the variadic `fmi2CallbackLogger`.
+unsafe extern "C" fn collect(
+    env: *mut c_void,
+    name: *const c_char,
+    status: Fmi2Status,
+    category: *const c_char,
+    format: *const c_char,
+    text: *const c_char,
+) {
+    let s = |p: *const c_char| {
+        if p.is_null() {
+            "<NULL>".to_string()
+        } else {
+            unsafe { CStr::from_ptr(p) }.to_string_lossy().into_owned()
+        }
+    };
+    let m = unsafe { &*(env as *const Messages) };
+    m.lock().unwrap().push(Message {
+        instance: s(name),
+        status,
+        category: s(category),
+        format: s(format),
+        text: s(text),
+    });
+}
+
+/// The collecting logger as the FMI callback type.
+pub fn collect_logger() -> Fmi2CallbackLogger {
+    // SAFETY: see `collect` (same calling convention for these argument types on the
+    // platforms the tests run on).
+    Some(unsafe {
+        core::mem::transmute::<
+            unsafe extern "C" fn(
+                *mut c_void,
+                *const c_char,
+                Fmi2Status,
+                *const c_char,
+                *const c_char,
+                *const c_char,
+            ),
+            unsafe extern "C" fn(
+                *mut c_void,
+                *const c_char,
+                Fmi2Status,
+                *const c_char,
+                *const c_char,
+                ...
+            ),
+        >(collect)
+    })
+}
+
+/// One instance, freed on drop.
+pub struct Fmu {
+    pub c: Fmi2Component,
+    pub model: &'static Model,
+    pub messages: Box<Messages>,
+    _callbacks: Box<Fmi2CallbackFunctions>,
+}
+
+// SAFETY: an instance may be used from any one thread at a time (FMI 2.0).
+unsafe impl Send for Fmu {}
+
+impl Fmu {
+    /// Instantiate `model` (Co-Simulation) with the collecting logger.
+    pub fn new(model: &'static Model, logging_on: bool) -> Fmu {
+        Fmu::with_guid(model, &model.guid, logging_on).expect("fmi2Instantiate returned NULL")
+    }
+
+    /// Instantiate with an explicit GUID (NULL → None).
+    pub fn with_guid(model: &'static Model, guid: &str, logging_on: bool) -> Option<Fmu> {
+        let messages: Box<Messages> = Box::default();
+        let callbacks = Box::new(Fmi2CallbackFunctions {
+            logger: collect_logger(),
+            allocate_memory: None,
+            free_memory: None,
+            step_finished: None,
+            component_environment: &*messages as *const Messages as *mut c_void,
+        });
+        let name = CString::new("inst").unwrap();
+        let guid = CString::new(guid).unwrap();
+        let c = unsafe {
+            fmi2Instantiate(
+                name.as_ptr(),
+                FMI2_CO_SIMULATION,
+                guid.as_ptr(),
+                c"file:///tmp".as_ptr(),
+                &*callbacks,
+                FMI2_FALSE,
+                logging_on as i32,
+            )
+        };
+        (!c.is_null()).then_some(Fmu {
+            c,
+            model,
+            messages,
+            _callbacks: callbacks,
+        })
+    }
+
+    /// The value reference of `name`.
+    pub fn vr(&self, name: &str) -> u32 {
+        self.model
+            .variables
+            .iter()
+            .find(|v| v.name == name)
+            .unwrap_or_else(|| panic!("no variable {name}"))
+            .vr
+    }
+
+    pub fn set_real(&self, names: &[&str], values: &[f64]) -> Fmi2Status {
+        let vr: Vec<u32> = names.iter().map(|n| self.vr(n)).collect();
+        unsafe { fmi2SetReal(self.c, vr.as_ptr(), vr.len(), values.as_ptr()) }
+    }
+
+    pub fn set_bool(&self, name: &str, value: bool) -> Fmi2Status {
+        let vr = self.vr(name);
+        unsafe { fmi2SetBoolean(self.c, &vr, 1, &(value as i32)) }
+    }
+
+    pub fn set_int(&self, name: &str, value: i32) -> Fmi2Status {
+        let vr = self.vr(name);
+        unsafe { fmi2SetInteger(self.c, &vr, 1, &value) }
+    }
+
+    pub fn get_real_vr(&self, vr: &[u32]) -> (Fmi2Status, Vec<f64>) {
+        let mut out = vec![f64::NAN; vr.len()];
+        let s = unsafe { fmi2GetReal(self.c, vr.as_ptr(), vr.len(), out.as_mut_ptr()) };
+        (s, out)
+    }
+
+    pub fn get_real(&self, names: &[&str]) -> Vec<f64> {
+        let vr: Vec<u32> = names.iter().map(|n| self.vr(n)).collect();
+        let (s, v) = self.get_real_vr(&vr);
+        assert_eq!(
+            s,
+            Fmi2Status::Ok,
+            "fmi2GetReal {names:?}: {:?}",
+            self.last_message()
+        );
+        v
+    }
+
+    /// Setup (t0 = 0), enter and exit initialization.
+    pub fn init(&self) -> Fmi2Status {
+        unsafe {
+            let s = fmi2SetupExperiment(self.c, FMI2_FALSE, 0.0, 0.0, FMI2_FALSE, 0.0);
+            assert_eq!(s, Fmi2Status::Ok);
+            let s = fmi2EnterInitializationMode(self.c);
+            assert_eq!(s, Fmi2Status::Ok);
+            fmi2ExitInitializationMode(self.c)
+        }
+    }
+
+    pub fn step(&self, t: f64, h: f64) -> Fmi2Status {
+        unsafe { fmi2DoStep(self.c, t, h, FMI2_TRUE) }
+    }
+
+    pub fn last_message(&self) -> Option<Message> {
+        self.messages.lock().unwrap().last().cloned()
+    }
+
+    pub fn take_messages(&self) -> Vec<Message> {
+        std::mem::take(&mut *self.messages.lock().unwrap())
+    }
+
+    pub fn state_names(&self) -> Vec<String> {
+        self.model
+            .states
+            .iter()
+            .map(|s| format!("state.{}", s.name))
+            .collect()
+    }
+
+    pub fn states(&self) -> Vec<f64> {
+        let names = self.state_names();
+        let refs: Vec<&str> = names.iter().map(String::as_str).collect();
+        self.get_real(&refs)
+    }
+}
+
+impl Drop for Fmu {
+    fn drop(&mut self) {
+        unsafe { fmi2FreeInstance(self.c) }
+    }
+}

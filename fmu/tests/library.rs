@@ -1,0 +1,82 @@
+//! The shared library and the checked-in model description: `nm -D` shows exactly the 34
+//! FMI 2.0 functions; the repository's `modelDescription.xml` is the one generated from the
+//! variable table (regenerate with `make model-description`).
+
+use std::path::PathBuf;
+use std::process::Command;
+
+/// The cdylib built with this test: cargo leaves it next to the test executable, in
+/// `<target>/<profile>/deps/` (it is copied up to `<profile>/` only by `cargo build`).
+pub fn cdylib() -> PathBuf {
+    let exe = std::env::current_exe().unwrap();
+    exe.parent().unwrap().join("libacsim_fmu.so")
+}
+
+#[test]
+fn nm_shows_exactly_the_34_fmi2_functions() {
+    let lib = cdylib();
+    assert!(lib.is_file(), "{} not built", lib.display());
+    let out = Command::new("nm")
+        .args(["-D", "--defined-only"])
+        .arg(&lib)
+        .output()
+        .expect("nm (binutils) runs");
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let text = String::from_utf8(out.stdout).unwrap();
+    let mut symbols: Vec<&str> = text
+        .lines()
+        .filter_map(|l| l.split_whitespace().nth(2))
+        .collect();
+    symbols.sort();
+    let mut want = acsim_fmu::export::EXPORTED.to_vec();
+    want.sort();
+    assert_eq!(symbols, want);
+    let text_syms = text
+        .lines()
+        .filter(|l| l.split_whitespace().nth(1) == Some("T"))
+        .count();
+    assert_eq!(text_syms, 34, "all 34 are functions");
+}
+
+#[test]
+fn checked_in_model_description_is_up_to_date() {
+    let path = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../modelDescription.xml");
+    let on_disk = std::fs::read_to_string(&path).unwrap_or_default();
+    assert!(
+        on_disk == acsim_fmu::f16().xml,
+        "{} is stale: regenerate it with `make model-description` (`cargo run -p acsim-fmu --bin package-fmu -- --model-description`) and commit it",
+        path.display()
+    );
+}
+
+#[test]
+fn model_description_declares_units_with_si_factors_and_degrees_for_display() {
+    let xml = &acsim_fmu::f16().xml;
+    for needle in [
+        r#"<Unit name="ft"><BaseUnit m="1" factor="0.3048"/></Unit>"#,
+        r#"<Unit name="rad"><BaseUnit rad="1"/><DisplayUnit name="deg" factor="57.29577951308232"/></Unit>"#,
+        r#"name="state.alpha_rad""#,
+        r#"<Real unit="rad" displayUnit="deg"/>"#,
+        r#"name="initial.trim_at_start" valueReference"#,
+        r#"<Boolean start="true"/>"#,
+        r#"canSerializeFMUstate="true""#,
+        r#"<Category name="logEvents""#,
+    ] {
+        assert!(xml.contains(needle), "missing {needle}");
+    }
+    // Every core state, control and output appears, under its core name.
+    for v in acsim::f16_model::STATE_INFO {
+        assert!(xml.contains(&format!(r#"name="state.{}""#, v.name)));
+    }
+    for v in acsim::f16_model::CONTROL_INFO {
+        assert!(xml.contains(&format!(r#"name="input.{}""#, v.name)));
+        assert!(xml.contains(&format!(r#"name="trim.{}""#, v.name)));
+    }
+    for v in acsim::f16_model::OUTPUT_INFO {
+        assert!(xml.contains(&format!(r#"name="output.{}""#, v.name)));
+    }
+}
