@@ -7,7 +7,7 @@ SHELL := bash
 
 CARGO ?= cargo
 PYTHON ?= python3
-TARGET_DIR := $(or $(CARGO_TARGET_DIR),target)
+TARGET_DIR := $(abspath $(or $(CARGO_TARGET_DIR),target))
 BIN := $(TARGET_DIR)/release/acsim
 VENV := .venv
 PY := $(VENV)/bin/python

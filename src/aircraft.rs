@@ -137,3 +137,15 @@ pub(crate) fn check_open_domain(
         })
     }
 }
+
+/// Validate a steady wind (NED, ft/s): every component finite.
+pub(crate) fn check_wind(wind_ned_fps: [f64; 3]) -> Result<[f64; 3], crate::error::DataError> {
+    const NAMES: [&str; 3] = ["wind_north_fps", "wind_east_fps", "wind_down_fps"];
+    match wind_ned_fps.iter().position(|w| !w.is_finite()) {
+        None => Ok(wind_ned_fps),
+        Some(i) => Err(crate::error::DataError::NonFinite {
+            location: NAMES[i].to_string(),
+            value: wind_ned_fps[i],
+        }),
+    }
+}

@@ -257,6 +257,14 @@ impl<A: Aircraft> Simulation<A> {
         &self.aircraft
     }
 
+    /// Replace the aircraft (e.g. the same one in a new wind) between steps; the model must
+    /// be evaluable at the current state, else the old aircraft is kept.
+    pub fn set_aircraft(&mut self, aircraft: A) -> Result<(), ModelError> {
+        aircraft.derivatives(&self.state, &self.controls)?;
+        self.aircraft = aircraft;
+        Ok(())
+    }
+
     /// The settings.
     pub fn config(&self) -> &SimConfig {
         &self.config

@@ -109,6 +109,8 @@ pub trait FmuAircraft: Trim + 'static {
     fn from_params(p: &Params) -> Result<Self, String>;
     /// The initial state when not trimming.
     fn untrimmed_state(p: &Params) -> Self::State;
+    /// The same aircraft in a steady wind `[north, east, down]`, ft/s.
+    fn with_wind(self, wind_ned_fps: [f64; 3]) -> Result<Self, String>;
 }
 
 impl FmuAircraft for F16 {
@@ -125,6 +127,10 @@ impl FmuAircraft for F16 {
             .with_xcg(p.real(Param::Xcg))
             .map_err(|e| e.to_string())?
             .with_inertia(form))
+    }
+    fn with_wind(self, wind_ned_fps: [f64; 3]) -> Result<F16, String> {
+        self.with_wind_ned_fps(wind_ned_fps)
+            .map_err(|e| e.to_string())
     }
     fn untrimmed_state(p: &Params) -> [f64; 13] {
         let alpha = p.real(Param::Alpha);
@@ -153,6 +159,10 @@ impl FmuAircraft for Transport {
             .with_xcg(p.real(Param::Xcg))
             .map_err(|e| e.to_string())?
             .with_config(config))
+    }
+    fn with_wind(self, wind_ned_fps: [f64; 3]) -> Result<Transport, String> {
+        self.with_wind_ned_fps(wind_ned_fps)
+            .map_err(|e| e.to_string())
     }
     fn untrimmed_state(p: &Params) -> [f64; 6] {
         let alpha = p.real(Param::Alpha);
@@ -337,6 +347,18 @@ impl<A: FmuAircraft> Instance<A> {
         }
     }
 
+    /// The wind inputs as stored (0 until the master sets them).
+    fn store_wind(&self) -> [f64; 3] {
+        let mut w = [0.0; 3];
+        for (i, v) in self.model.variables.iter().enumerate() {
+            if let (Binding::Wind(k), Some(Value::Real(x))) = (v.binding, &self.store[i]) {
+                let x = *x;
+                w[k] = x;
+            }
+        }
+        w
+    }
+
     fn store_controls(&self) -> A::Controls {
         let mut u = A::Controls::zeros();
         for (c, &vr) in self.input_vr.iter().enumerate() {
@@ -459,15 +481,31 @@ impl<A: FmuAircraft> Instance<A> {
             }
         }
         let mut inputs_changed = false;
+        let mut wind_changed = false;
         for (&r, val) in vr.iter().zip(values) {
             let i = r as usize;
             inputs_changed |= self.model.variables[i].causality == Causality::Input;
+            wind_changed |= matches!(self.model.variables[i].binding, Binding::Wind(_));
             self.set_by_master[i] = true;
             self.store[i] = Some(val);
         }
         let u = self.store_controls();
+        let wind = self.store_wind();
         match (&mut self.sim, self.machine) {
             (Some(sim), State::StepComplete) => {
+                if wind_changed {
+                    let moved = sim
+                        .aircraft()
+                        .clone()
+                        .with_wind(wind)
+                        .map_err(|problem| FmuError::InvalidArgument { function, problem })?;
+                    sim.set_aircraft(moved)
+                        .map_err(|e| FmuError::InvalidArgument {
+                            function,
+                            problem: e.to_string(),
+                        })?;
+                    self.cache = None;
+                }
                 if inputs_changed {
                     sim.set_controls(u).map_err(|e| FmuError::InvalidArgument {
                         function,
@@ -486,7 +524,9 @@ impl<A: FmuAircraft> Instance<A> {
     fn initialize(&mut self) -> Result<(), FmuError> {
         let p = self.params();
         let init = |e: String| FmuError::Initialization(e);
-        let aircraft = A::from_params(&p).map_err(init)?;
+        let aircraft = A::from_params(&p)
+            .and_then(|a| a.with_wind(self.store_wind()))
+            .map_err(init)?;
         let config = p.sim_config();
         let (state, trim) = if p.bool(Param::TrimAtStart) {
             let t = acsim::trim(&aircraft, &p.trim_target(), &TrimOptions::default())
@@ -541,7 +581,7 @@ impl<A: FmuAircraft> Instance<A> {
 
     fn real_value(&mut self, v: &Variable) -> Result<f64, FmuError> {
         Ok(match v.binding {
-            Binding::Param(_) | Binding::Control(_) => {
+            Binding::Param(_) | Binding::Control(_) | Binding::Wind(_) => {
                 if v.causality == Causality::Input && self.machine == State::InitializationMode {
                     self.ensure_sim()?;
                 }

@@ -101,6 +101,8 @@ pub enum Binding {
     Param(Param),
     /// Control input `i` (the core's control vector).
     Control(usize),
+    /// Steady wind input, component `i` of `[north, east, down]`, ft/s (DESIGN §4.3).
+    Wind(usize),
     /// State `i`, in the core's unit.
     State(usize),
     /// State `i` (an angle in rad) converted to degrees.
@@ -348,6 +350,31 @@ pub fn build(spec: &TableSpec, envelope: &[EnvelopeLimit]) -> Vec<Variable> {
             None,
             format!("{}{range}", c.description),
             Binding::Control(i),
+            vec![],
+        );
+    }
+    for (i, (axis, what)) in [
+        ("north", "towards north"),
+        ("east", "towards east"),
+        ("down", "downwards (a downdraft)"),
+    ]
+    .into_iter()
+    .enumerate()
+    {
+        push(
+            format!("input.wind_{axis}_fps"),
+            Causality::Input,
+            Variability::Continuous,
+            VarType::Real,
+            Some("ft/s"),
+            Start::Real(0.0),
+            None,
+            None,
+            format!(
+                "steady wind, air-mass velocity {what}: moves the ground track, not the \
+                 air-relative states"
+            ),
+            Binding::Wind(i),
             vec![],
         );
     }

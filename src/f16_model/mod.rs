@@ -125,6 +125,7 @@ pub struct F16 {
     data: Arc<F16Data>,
     xcg: f64,
     inertia_form: InertiaForm,
+    wind_ned_fps: [f64; 3],
     mass: MassProperties,
     envelope: [EnvelopeLimit; 6],
 }
@@ -148,6 +149,7 @@ impl F16 {
             envelope: envelope(&data),
             xcg: data.constants.xcg_ref,
             inertia_form: InertiaForm::PublishedRounded,
+            wind_ned_fps: [0.0; 3],
             data,
         }
     }
@@ -166,6 +168,22 @@ impl F16 {
         Ok(self)
     }
 
+    /// The same aircraft in a steady wind `[north, east, down]`, ft/s (each finite).
+    ///
+    /// The wind is the velocity of the air mass: VT, α, β and the body rates stay
+    /// air-relative (so a steady wind does not change a trim), and the navigation equations
+    /// add the wind to the ground track (DESIGN §4.3). Changing the wind between steps moves
+    /// the air mass with the aircraft in it; gusts with their own dynamics are not modelled.
+    pub fn with_wind_ned_fps(mut self, wind_ned_fps: [f64; 3]) -> Result<F16, DataError> {
+        self.wind_ned_fps = crate::aircraft::check_wind(wind_ned_fps)?;
+        Ok(self)
+    }
+
+    /// The steady wind `[north, east, down]`, ft/s.
+    pub fn wind_ned_fps(&self) -> [f64; 3] {
+        self.wind_ned_fps
+    }
+
     /// The same aircraft with the given moment-equation constants.
     pub fn with_inertia(mut self, form: InertiaForm) -> F16 {
         self.inertia_form = form;
@@ -176,10 +194,12 @@ impl F16 {
     /// The same aircraft with a documented data variant applied.
     pub fn with_variant(self, variant: DataVariant) -> F16 {
         let data = Arc::new(self.data.with_variant(variant));
-        F16::from_data(data)
+        let mut f = F16::from_data(data)
             .with_inertia(self.inertia_form)
             .with_xcg(self.xcg)
-            .expect("xcg was already validated")
+            .expect("xcg was already validated");
+        f.wind_ned_fps = self.wind_ned_fps;
+        f
     }
 
     /// c.g. position, fraction of c̄.
@@ -346,6 +366,11 @@ impl Aircraft for F16 {
         let mut xd = [0.0; 13];
         xd[..12].copy_from_slice(&rb.xdot);
         xd[POWER] = power_dot;
+        // Ground track = air-relative velocity + the air mass's (altitude is positive up).
+        let [wn, we, wd] = self.wind_ned_fps;
+        xd[idx::NORTH] += wn;
+        xd[idx::EAST] += we;
+        xd[idx::ALT] -= wd;
         let g = k.g_fps2;
         let outputs = [
             -rb.az_fps2 / g,

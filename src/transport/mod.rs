@@ -90,6 +90,7 @@ pub struct Transport {
     data: Arc<TransportData>,
     xcg: f64,
     config: TransportConfig,
+    wind_ned_fps: [f64; 3],
     envelope: [EnvelopeLimit; 3],
 }
 
@@ -128,6 +129,7 @@ impl Transport {
             data,
             xcg: 0.25,
             config: TransportConfig::Clean,
+            wind_ned_fps: [0.0; 3],
             envelope,
         }
     }
@@ -142,6 +144,14 @@ impl Transport {
             });
         }
         self.xcg = xcg;
+        Ok(self)
+    }
+
+    /// The same aircraft in a steady wind `[north, east, down]`, ft/s (each finite). The
+    /// longitudinal model flies north: the north component adds to the range rate, the
+    /// down component to the sink rate; the east component does not enter its 2-D track.
+    pub fn with_wind_ned_fps(mut self, wind_ned_fps: [f64; 3]) -> Result<Transport, DataError> {
+        self.wind_ned_fps = crate::aircraft::check_wind(wind_ned_fps)?;
         Ok(self)
     }
 
@@ -237,8 +247,8 @@ impl Aircraft for Transport {
             0.5 * k.mean_chord_ft * (k.cmq_per_rad * q + k.cmadot_per_rad * xd[idx::ALPHA]) / vt;
         xd[idx::Q] =
             (qs * k.mean_chord_ft * (cm + damping) + thr * k.thrust_offset_ft) / k.iyy_slug_ft2;
-        xd[idx::ALT] = vt * sg;
-        xd[idx::RANGE] = vt * cg;
+        xd[idx::ALT] = vt * sg - self.wind_ned_fps[2];
+        xd[idx::RANGE] = vt * cg + self.wind_ned_fps[0];
         Ok(Derivatives {
             state_dot: xd,
             outputs: [air.mach, air.qbar_psf, thr, gam],

@@ -190,6 +190,27 @@ def test_trimmed_flight_holds_level_with_no_extra_work() -> None:
     assert 0.0 < r["trim.throttle"][0] < 1.0
 
 
+def test_steady_wind_input_moves_the_ground_track_not_the_airspeed() -> None:
+    out = ["state.vt_fps", "state.alpha_rad", "state.north_ft", "state.east_ft", "state.alt_ft"]
+    calm = simulate_fmu(str(F16_FMU), stop_time=20.0, output_interval=DT, output=out)
+    # A wind signal: calm for 5 s, then 50 ft/s from the south and 20 ft/s from the east.
+    t = np.array([0.0, 5.0 - 1e-9, 5.0, 20.0])
+    sig = np.array(
+        list(zip(t, [0.0, 0.0, 50.0, 50.0], [0.0, 0.0, -20.0, -20.0])),
+        dtype=[("time", np.float64), ("input.wind_north_fps", np.float64), ("input.wind_east_fps", np.float64)],
+    )
+    windy = simulate_fmu(str(F16_FMU), stop_time=20.0, output_interval=DT, output=out, input=sig)
+    np.testing.assert_array_equal(windy["state.vt_fps"], calm["state.vt_fps"])
+    np.testing.assert_array_equal(windy["state.alpha_rad"], calm["state.alpha_rad"])
+    np.testing.assert_array_equal(windy["state.alt_ft"], calm["state.alt_ft"])
+    # fmpy holds the input over each communication interval: the wind acts from t = 5 s.
+    shift_n = windy["state.north_ft"] - calm["state.north_ft"]
+    shift_e = windy["state.east_ft"] - calm["state.east_ft"]
+    expect = np.clip(windy["time"] - 5.0, 0.0, None)
+    np.testing.assert_allclose(shift_n, 50.0 * expect, atol=1e-6)
+    np.testing.assert_allclose(shift_e, -20.0 * expect, atol=1e-6)
+
+
 def test_transport_trimmed_flight_holds_level() -> None:
     r = simulate_fmu(str(TRANSPORT_FMU), stop_time=20.0, output_interval=DT,
                      output=["state.vt_fps", "state.alt_ft"])
