@@ -11,7 +11,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-acsim = pytest.importorskip("acsim")
+import acsim  # noqa: E402  (make test builds and installs the wheel)
 
 ROOT = Path(__file__).resolve().parents[2]
 
@@ -22,7 +22,7 @@ def cli() -> str:
             return str(Path(d) / "release" / "acsim")
     found = shutil.which("acsim")
     if found is None:
-        pytest.skip("the acsim CLI is not built (cargo build --release)")
+        pytest.fail("the acsim CLI is not built (cargo build --release --features rerun)")
     return found
 
 
@@ -124,8 +124,7 @@ def test_bad_input_is_value_error_with_core_message():
 
 
 def test_trajectory_save_rrd(tmp_path):
-    if not acsim.HAS_RERUN:
-        pytest.skip("wheel built without the rerun recorder")
+    assert acsim.HAS_RERUN, "the wheel must include the rerun recorder (env feature `rerun`)"
     from test_env_gym import read_back
 
     f16 = acsim.F16(xcg=0.3)

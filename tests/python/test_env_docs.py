@@ -7,8 +7,8 @@ import re
 
 import pytest
 
-gym = pytest.importorskip("gymnasium")
-acsim = pytest.importorskip("acsim")
+import gymnasium as gym  # noqa: E402  (make test installs it)
+import acsim  # noqa: E402  (make test builds and installs the wheel)
 from acsim import _core  # noqa: E402
 
 SECTIONS = [

@@ -10,7 +10,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-pytest.importorskip("acsim")
+import acsim  # noqa: E402,F401  (make test builds and installs the wheel)
 EXAMPLES = Path(__file__).resolve().parents[2] / "env" / "examples"
 
 

@@ -10,8 +10,8 @@ import warnings
 import numpy as np
 import pytest
 
-gym = pytest.importorskip("gymnasium")
-acsim = pytest.importorskip("acsim")
+import gymnasium as gym  # noqa: E402  (make test installs it)
+import acsim  # noqa: E402  (make test builds and installs the wheel)
 from gymnasium.utils.env_checker import check_env  # noqa: E402
 
 IDS = list(acsim.ENV_IDS)
@@ -32,8 +32,7 @@ def test_ids_registered_on_import():
 @pytest.mark.parametrize("env_id", IDS)
 @pytest.mark.parametrize("render_mode", [None, "rgb_array", "rerun"])
 def test_check_env(env_id, render_mode, tmp_path, monkeypatch):
-    if render_mode == "rerun" and not acsim.HAS_RERUN:
-        pytest.skip("wheel built without the rerun recorder")
+    assert acsim.HAS_RERUN, "the wheel must include the rerun recorder (env feature `rerun`)"
     monkeypatch.chdir(tmp_path)
     env = gym.make(env_id, render_mode=render_mode)
     with warnings.catch_warnings():
@@ -206,7 +205,6 @@ def test_rgb_array_frame():
 def read_back(rrd, csv_text, tmp_path):
     """Check a recording value by value against the same flight as CSV with the recorder's own
     reader test (tests/python/test_rrd.py, rerun's RrdReader)."""
-    pytest.importorskip("rerun")
     import os
     import subprocess
     import sys
@@ -233,8 +231,7 @@ def info_csv(infos):
 
 
 def test_rerun_mode_records_each_episode(tmp_path):
-    if not acsim.HAS_RERUN:
-        pytest.skip("wheel built without the rerun recorder")
+    assert acsim.HAS_RERUN, "the wheel must include the rerun recorder (env feature `rerun`)"
     path = tmp_path / "ep-{episode}.rrd"
     env = gym.make("acsim/F16AltitudeHold-v0", render_mode="rerun", rrd_path=str(path))
     _, info = env.reset(seed=0)

@@ -5,8 +5,8 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-gym = pytest.importorskip("gymnasium")
-acsim = pytest.importorskip("acsim")
+import gymnasium as gym  # noqa: E402  (make test installs it)
+import acsim  # noqa: E402  (make test builds and installs the wheel)
 from gymnasium.vector import AutoresetMode  # noqa: E402
 
 IDS = list(acsim.ENV_IDS)

@@ -424,7 +424,7 @@ def test_recording_path_writes_a_readable_rrd_of_the_flight(tmp_path: Path) -> N
     assert data[:4] == b"RRF2", "rerun .rrd magic"
     for var in ("XDG_CONFIG_HOME", "XDG_DATA_HOME", "XDG_CACHE_HOME"):  # keep rerun out of $HOME
         os.environ.setdefault(var, str(tmp_path / var.lower()))
-    rerun = pytest.importorskip("rerun", reason="rerun-sdk reads the file back")
+    import rerun  # rerun-sdk (requirements.txt) reads the file back
     import pyarrow as pa
     from rerun.experimental import RrdReader
 
