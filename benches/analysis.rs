@@ -6,11 +6,13 @@
 //! all measured in the same run. Run: `cargo bench --bench analysis`.
 
 use std::hint::black_box;
-use std::time::Instant;
 
 use acsim::linearize::{linearize, DEFAULT_REL_STEP};
 use acsim::{trim, trim_from, Aircraft, TrimKind, TrimOptions, TrimTarget, F16};
 use criterion::{criterion_group, Criterion};
+
+mod support;
+use support::median_ns;
 
 fn bench(c: &mut Criterion) {
     let f16 = F16::new();
@@ -31,20 +33,6 @@ fn bench(c: &mut Criterion) {
     c.bench_function("linearize_13_states", |b| {
         b.iter(|| linearize(&f16, black_box(&p.state), &p.controls, DEFAULT_REL_STEP).unwrap())
     });
-}
-
-fn median_ns(rounds: usize, n: u32, mut f: impl FnMut()) -> f64 {
-    let mut v: Vec<f64> = (0..rounds)
-        .map(|_| {
-            let t = Instant::now();
-            for _ in 0..n {
-                f();
-            }
-            t.elapsed().as_nanos() as f64 / n as f64
-        })
-        .collect();
-    v.sort_by(f64::total_cmp);
-    v[v.len() / 2]
 }
 
 fn ratios() {

@@ -8,11 +8,13 @@
 //! Run: `cargo bench --bench core`.
 
 use std::hint::black_box;
-use std::time::Instant;
 
 use acsim::integrators::rk4_step;
 use acsim::{Aircraft, SimConfig, Simulation, F16};
 use criterion::{criterion_group, Criterion};
+
+mod support;
+use support::median_ns;
 
 /// Near the book's nominal trim (502 ft/s, sea level), slightly perturbed so every
 /// table lookup and trig term is exercised.
@@ -48,21 +50,6 @@ fn bench(c: &mut Criterion) {
         })
     });
     g.finish();
-}
-
-/// Median time per call of `f` in ns, over `rounds` rounds of `n` calls.
-fn median_ns(rounds: usize, n: u32, mut f: impl FnMut()) -> f64 {
-    let mut v: Vec<f64> = (0..rounds)
-        .map(|_| {
-            let t = Instant::now();
-            for _ in 0..n {
-                f();
-            }
-            t.elapsed().as_nanos() as f64 / n as f64
-        })
-        .collect();
-    v.sort_by(f64::total_cmp);
-    v[v.len() / 2]
 }
 
 fn ratios() {
