@@ -1,5 +1,6 @@
 //! The README's examples run: every `$ acsim ...` line of its `console` blocks is executed
 //! with the built binary and must succeed (the Rust example is a doctest in `src/lib.rs`).
+//! They run in a scratch directory holding a copy of `demo/`, as from a checkout's root.
 
 use std::path::Path;
 use std::process::Command;
@@ -8,6 +9,9 @@ use std::process::Command;
 fn readme_console_examples_succeed() {
     let root = Path::new(env!("CARGO_MANIFEST_DIR"));
     let readme = std::fs::read_to_string(root.join("README.md")).unwrap();
+    let scratch = std::env::temp_dir().join(format!("acsim-readme-{}", std::process::id()));
+    std::fs::create_dir_all(scratch.join("demo")).unwrap();
+    std::fs::copy(root.join("demo/scenario.csv"), scratch.join("demo/scenario.csv")).unwrap();
     let mut in_console = false;
     let mut ran = 0;
     for line in readme.lines() {
@@ -20,7 +24,7 @@ fn readme_console_examples_succeed() {
         };
         let out = Command::new(env!("CARGO_BIN_EXE_acsim"))
             .args(cmd.split_whitespace())
-            .current_dir(root)
+            .current_dir(&scratch)
             .output()
             .unwrap();
         assert!(
