@@ -47,8 +47,10 @@ $(VENV)/.acsim-wheel: $(VENV)/.installed $(ENV_SRC)
 
 wheel: $(VENV)/.acsim-wheel
 
+# The CLI and the FMU library in one cargo invocation: one feature resolution, so the rerun
+# dependency tree is compiled once for both.
 build:
-	$(CARGO) build --release $(FEATURES)
+	$(CARGO) build --release -p acsim -p acsim-fmu --features acsim/rerun,acsim-fmu/rerun
 
 # bindgen in the `fmi` crate (the FMU importer test, a dev-dependency of fmu/) needs libclang.
 libclang:
@@ -56,8 +58,7 @@ libclang:
 	    { echo "installing libclang-dev"; apt-get update -qq && apt-get install -y -qq libclang-dev; }
 
 # target/fmu/F16.fmu and Transport.fmu (FMI 2.0 CS, linux64; release library with the recorder).
-fmu:
-	$(CARGO) build --release -p acsim-fmu --features rerun
+fmu: build
 	$(TARGET_DIR)/release/package-fmu --out $(FMU_DIR)
 
 # Regenerate the checked-in modelDescription.xml from the FMU's variable table.
