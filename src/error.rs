@@ -67,6 +67,14 @@ pub enum DataError {
     },
 }
 
+/// Parse an aircraft file's TOML into its serde type; the parser's message (with line and
+/// column) is kept on one line.
+pub(crate) fn parse_toml<T: serde::de::DeserializeOwned>(text: &str) -> Result<T, DataError> {
+    toml::from_str(text).map_err(|e| DataError::Parse {
+        message: e.to_string().trim_end().replace('\n', " | "),
+    })
+}
+
 /// A model cannot be evaluated at the given state and controls.
 #[derive(Debug, Error, Clone, PartialEq)]
 #[non_exhaustive]

@@ -88,13 +88,9 @@ impl Aircraft for FreeBody {
         let [jx, jy, jz, jxz] = self.inertia_slug_ft2;
         let (p, q, r) = (x[idx::P], x[idx::Q], x[idx::R]);
         // H = J ω + [hx, 0, 0] with J = [[Jx,0,-Jxz],[0,Jy,0],[-Jxz,0,Jz]].
-        let h = [
-            jx * p - jxz * r + self.mass.hx_slug_ft2_ps,
-            jy * q,
-            -jxz * p + jz * r,
-        ];
         let jw = [jx * p - jxz * r, jy * q, -jxz * p + jz * r];
         let energy = 0.5 * (p * jw[0] + q * jw[1] + r * jw[2]);
+        let h = [jw[0] + self.mass.hx_slug_ft2_ps, jw[1], jw[2]];
         let h_mag = (h[0] * h[0] + h[1] * h[1] + h[2] * h[2]).sqrt();
         Ok(Derivatives {
             state_dot: rb.xdot,

@@ -256,9 +256,7 @@ impl F16Data {
 
     /// Parse and validate aircraft data in the TOML format of `data/f16.toml`.
     pub fn from_toml_str(text: &str) -> Result<F16Data, DataError> {
-        let file: F16File = toml::from_str(text).map_err(|e| DataError::Parse {
-            message: e.to_string().trim_end().replace('\n', " | "),
-        })?;
+        let file: F16File = crate::error::parse_toml(text)?;
         build(file)
     }
 

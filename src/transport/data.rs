@@ -136,9 +136,7 @@ impl TransportData {
 
     /// Parse and validate data in the format of `data/transport.toml`.
     pub fn from_toml_str(text: &str) -> Result<TransportData, DataError> {
-        let f: TransportFile = toml::from_str(text).map_err(|e| DataError::Parse {
-            message: e.to_string().trim_end().replace('\n', " | "),
-        })?;
+        let f: TransportFile = crate::error::parse_toml(text)?;
         let c = &f.constants;
         let named = [
             ("wing_area_ft2", c.wing_area_ft2, true),
