@@ -92,6 +92,34 @@ pub trait Aircraft: Clone + Send + Sync + core::fmt::Debug {
         &[]
     }
 
+    /// Altitude (positive up, ft) at state `x`, for ground contact and air data. The default
+    /// reads [`Aircraft::altitude_index`]; round-Earth models compute the geodetic height.
+    fn altitude_ft(&self, x: &Self::State) -> f64 {
+        x.as_slice()[self.altitude_index()]
+    }
+    /// Airspeed (ft/s) at state `x`, e.g. for turbulence scale lengths. The default reads
+    /// state 0 (VT in every wind-axis model).
+    fn airspeed_fps(&self, x: &Self::State) -> f64 {
+        x.as_slice()[0]
+    }
+    /// Whether [`Aircraft::set_gust`] is supported.
+    fn supports_gusts(&self) -> bool {
+        false
+    }
+    /// Set the turbulent gust the aerodynamics see (body axes). The default rejects it.
+    fn set_gust(&mut self, gust: crate::airframe::Gust) -> Result<(), crate::error::DataError> {
+        let _ = gust;
+        Err(crate::error::DataError::Unsupported {
+            model: self.name(),
+            feature: "gusts",
+        })
+    }
+    /// Project a state back onto its manifold after an integration step (e.g. normalize an
+    /// attitude quaternion). The default does nothing.
+    fn project_state(&self, x: &mut Self::State) {
+        let _ = x;
+    }
+
     /// State derivative and outputs at `(x, u)`: the one function that trim, linearization,
     /// simulation and every face call.
     ///

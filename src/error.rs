@@ -65,6 +65,14 @@ pub enum DataError {
         /// Why it is rejected.
         problem: String,
     },
+    /// The model does not offer a feature (e.g. gusts on the transport).
+    #[error("the {model} model does not support {feature}")]
+    Unsupported {
+        /// The model's name.
+        model: &'static str,
+        /// The feature asked for.
+        feature: &'static str,
+    },
 }
 
 /// Parse an aircraft file's TOML into its serde type; the parser's message (with line and

@@ -22,6 +22,7 @@
 #![warn(missing_docs)]
 
 pub mod aircraft;
+pub mod airframe;
 pub mod atmosphere;
 pub mod error;
 pub mod f16_model;
@@ -33,6 +34,7 @@ pub mod modes;
 pub mod recording;
 pub mod rigid_body;
 pub mod schedule;
+pub mod sensors;
 pub mod simulation;
 pub mod solve;
 pub mod table;
@@ -43,6 +45,7 @@ pub mod trim;
 pub mod vector;
 
 pub use aircraft::{Aircraft, Derivatives, EnvelopeLimit, VarInfo, VarKind};
+pub use airframe::{AirRelative, Airframe, Gust, Loads};
 pub use error::{DataError, ModelError, SimError};
 pub use f16_model::{DataVariant, F16Data, InertiaForm, F16};
 pub use integrators::Integrator;

@@ -439,7 +439,7 @@ impl<A: Aircraft> Simulation<A> {
             self.last_dt_s = dt_s;
         }
         self.check_envelope();
-        let alt = self.state.as_slice()[self.aircraft.altitude_index()];
+        let alt = self.aircraft.altitude_ft(&self.state);
         if self.end.is_none() && self.config.ground_alt_ft.is_some_and(|g| alt < g) {
             let ev = Event {
                 t_s: self.time_s(),

@@ -388,7 +388,7 @@ fn simulate_writes_the_documented_csv_and_a_summary() {
     let header = lines.next().unwrap();
     assert!(
         header.starts_with("t_s,vt_fps,alpha_rad,")
-            && header.ends_with(",an_g,alat_g,mach,qbar_psf,thrust_lbf")
+            && header.ends_with(",an_g,alat_g,mach,qbar_psf,thrust_lbf,an_pilot_g")
     );
     let rows: Vec<Vec<f64>> = lines
         .map(|l| l.split(',').map(|c| c.parse().unwrap()).collect())

@@ -13,9 +13,11 @@ use std::sync::Arc;
 use crate::aircraft::{
     check_finite, check_open_domain, Aircraft, Derivatives, EnvelopeLimit, VarInfo, VarKind,
 };
+use crate::airframe::{body_velocity_fps, AirRelative, Airframe, Gust, Loads};
 use crate::atmosphere::{air_data, MAX_ALT_FT};
 use crate::error::{DataError, ModelError};
 use crate::rigid_body::{flat_earth, idx, ForcesMoments, InertiaConstants, MassProperties};
+use crate::sensors::{accelerometer_fps2, normal_load_factor_g};
 pub use data::{DataVariant, F16Data};
 
 /// Degrees per radian as the book's listing writes it (RTOD = 57.29578).
@@ -25,8 +27,8 @@ pub const RTOD: f64 = 57.29578;
 pub type F16State = [f64; 13];
 /// F-16 controls (4): throttle, elevator, aileron, rudder.
 pub type F16Controls = [f64; 4];
-/// F-16 outputs (5): [`OUTPUT_INFO`] order.
-pub type F16Outputs = [f64; 5];
+/// F-16 outputs (6): [`OUTPUT_INFO`] order.
+pub type F16Outputs = [f64; 6];
 
 /// Index of the engine power state (%), after the 12 rigid-body states.
 pub const POWER: usize = 12;
@@ -55,6 +57,8 @@ pub mod out {
     pub const QBAR: usize = 3;
     /// Thrust, lbf.
     pub const THRUST: usize = 4;
+    /// Normal load factor at the pilot station, g.
+    pub const AN_PILOT: usize = 5;
 }
 
 const fn var(name: &'static str, unit: &'static str, description: &'static str) -> VarInfo {
@@ -90,8 +94,8 @@ pub const CONTROL_INFO: [VarInfo; 4] = [
     var("rudder_deg", "deg", "rudder deflection"),
 ];
 
-/// The F-16 outputs the book defines.
-pub const OUTPUT_INFO: [VarInfo; 5] = [
+/// The F-16 outputs: the book's five, then the pilot-station load factor.
+pub const OUTPUT_INFO: [VarInfo; 6] = [
     var(
         "an_g",
         "g",
@@ -101,7 +105,17 @@ pub const OUTPUT_INFO: [VarInfo; 5] = [
     var("mach", "1", "Mach number"),
     var("qbar_psf", "lbf/ft^2", "dynamic pressure"),
     var("thrust_lbf", "lbf", "engine thrust"),
+    var(
+        "an_pilot_g",
+        "g",
+        "normal load factor at the pilot station (incl. angular-acceleration and centripetal terms)",
+    ),
 ];
+
+/// Default pilot station, ft from the c.g. (x forward, y right, z down): about 15 ft ahead
+/// of the c.g. — an approximate F-16 cockpit position, not part of the verified data set;
+/// set your own with [`F16::with_pilot_station_ft`].
+pub const PILOT_STATION_FT: [f64; 3] = [15.0, 0.0, 0.0];
 
 /// Lowest altitude the model accepts, ft: at and below it the book's thrust-table index
 /// would leave its array (the book has no lower clamp). Between this and 0 ft the thrust
@@ -126,6 +140,8 @@ pub struct F16 {
     xcg: f64,
     inertia_form: InertiaForm,
     wind_ned_fps: [f64; 3],
+    gust: Gust,
+    pilot_station_ft: [f64; 3],
     mass: MassProperties,
     envelope: [EnvelopeLimit; 6],
 }
@@ -150,6 +166,8 @@ impl F16 {
             xcg: data.constants.xcg_ref,
             inertia_form: InertiaForm::PublishedRounded,
             wind_ned_fps: [0.0; 3],
+            gust: Gust::ZERO,
+            pilot_station_ft: PILOT_STATION_FT,
             data,
         }
     }
@@ -199,7 +217,28 @@ impl F16 {
             .with_xcg(self.xcg)
             .expect("xcg was already validated");
         f.wind_ned_fps = self.wind_ned_fps;
+        f.gust = self.gust;
+        f.pilot_station_ft = self.pilot_station_ft;
         f
+    }
+
+    /// The same aircraft with its pilot station (where `an_pilot_g` is sensed) at body
+    /// position `r_ft` from the c.g. (each component finite).
+    pub fn with_pilot_station_ft(mut self, r_ft: [f64; 3]) -> Result<F16, DataError> {
+        if let Some(i) = r_ft.iter().position(|v| !v.is_finite()) {
+            return Err(DataError::NonFinite {
+                location: ["pilot_x_ft", "pilot_y_ft", "pilot_z_ft"][i].to_string(),
+                value: r_ft[i],
+            });
+        }
+        self.pilot_station_ft = r_ft;
+        Ok(self)
+    }
+
+    /// The same aircraft in a gust (body axes, on top of the steady wind).
+    pub fn with_gust(mut self, gust: Gust) -> Result<F16, DataError> {
+        self.gust = gust.checked()?;
+        Ok(self)
     }
 
     /// c.g. position, fraction of c̄.
@@ -310,7 +349,16 @@ impl Aircraft for F16 {
         &crate::linearize::F16_PARTITIONS
     }
 
-    /// Subroutine F of the book, in the order of its listing.
+    fn supports_gusts(&self) -> bool {
+        true
+    }
+    fn set_gust(&mut self, gust: Gust) -> Result<(), DataError> {
+        self.gust = gust.checked()?;
+        Ok(())
+    }
+
+    /// Subroutine F of the book, in the order of its listing: air data, engine, aero
+    /// ([`Airframe::loads`]), then the flat-Earth equations of motion.
     fn derivatives(
         &self,
         x: &F16State,
@@ -322,28 +370,113 @@ impl Aircraft for F16 {
         check_open_domain("vt_fps", x[idx::VT], 0.0, f64::INFINITY)?;
         check_open_domain("beta_rad", x[idx::BETA], -half_pi, half_pi)?;
         check_open_domain("theta_rad", x[idx::THETA], -half_pi, half_pi)?;
-        check_open_domain("alt_ft", x[idx::ALT], MIN_ALT_FT, MAX_ALT_FT)?;
 
+        // The state's velocity and rates are relative to the steady air mass; a gust moves
+        // the local air on top of it.
+        let air = if self.gust.is_zero() {
+            AirRelative {
+                vt_fps: x[idx::VT],
+                alpha_rad: x[idx::ALPHA],
+                beta_rad: x[idx::BETA],
+                p_rps: x[idx::P],
+                q_rps: x[idx::Q],
+                r_rps: x[idx::R],
+                alt_ft: x[idx::ALT],
+                power_pct: x[POWER],
+            }
+        } else {
+            gusty_air(x, &self.gust)
+        };
+        let loads = self.loads(&air, u)?;
+        let rb = flat_earth(x, &loads.fm, &self.mass);
+
+        let mut xd = [0.0; 13];
+        xd[..12].copy_from_slice(&rb.xdot);
+        xd[POWER] = loads.power_dot_pct_ps;
+        // Ground track = air-relative velocity + the air mass's (altitude is positive up).
+        let [wn, we, wd] = self.wind_ned_fps;
+        xd[idx::NORTH] += wn;
+        xd[idx::EAST] += we;
+        xd[idx::ALT] -= wd;
+        let g = self.mass.g_fps2;
+        let f_cg = [rb.ax_fps2, rb.ay_fps2, rb.az_fps2];
+        let pilot = accelerometer_fps2(
+            f_cg,
+            [x[idx::P], x[idx::Q], x[idx::R]],
+            [xd[idx::P], xd[idx::Q], xd[idx::R]],
+            self.pilot_station_ft,
+        );
+        let outputs = [
+            -rb.az_fps2 / g,
+            rb.ay_fps2 / g,
+            loads.mach,
+            loads.qbar_psf,
+            loads.thrust_lbf,
+            normal_load_factor_g(pilot, g),
+        ];
+        Ok(Derivatives {
+            state_dot: xd,
+            outputs,
+        })
+    }
+}
+
+/// Air-relative motion in a gust: body velocity minus the gust velocity, rates minus the
+/// rotational gust.
+fn gusty_air(x: &F16State, gust: &Gust) -> AirRelative {
+    let uvw = body_velocity_fps(x[idx::VT], x[idx::ALPHA], x[idx::BETA]);
+    let gv = gust.velocity_body_fps;
+    let (vt, alpha, beta) =
+        AirRelative::wind_axes([uvw[0] - gv[0], uvw[1] - gv[1], uvw[2] - gv[2]]);
+    let gr = gust.rate_body_rps;
+    AirRelative {
+        vt_fps: vt,
+        alpha_rad: alpha,
+        beta_rad: beta,
+        p_rps: x[idx::P] - gr[0],
+        q_rps: x[idx::Q] - gr[1],
+        r_rps: x[idx::R] - gr[2],
+        alt_ft: x[idx::ALT],
+        power_pct: x[POWER],
+    }
+}
+
+impl Airframe for F16 {
+    fn air_envelope(&self) -> &[EnvelopeLimit] {
+        &self.envelope
+    }
+    fn mass_properties(&self) -> &MassProperties {
+        &self.mass
+    }
+    fn pilot_station_ft(&self) -> [f64; 3] {
+        self.pilot_station_ft
+    }
+    fn wind_ned_fps(&self) -> [f64; 3] {
+        self.wind_ned_fps
+    }
+    fn gust(&self) -> Gust {
+        self.gust
+    }
+    /// Air data, engine and aerodynamic coefficients of subroutine F, dimensionalized.
+    fn loads(&self, a: &AirRelative, u: &F16Controls) -> Result<Loads, ModelError> {
+        check_open_domain("vt_fps", a.vt_fps, 0.0, f64::INFINITY)?;
+        check_open_domain("alt_ft", a.alt_ft, MIN_ALT_FT, MAX_ALT_FT)?;
         let d = &*self.data;
         let k = &d.constants;
-        let vt = x[idx::VT];
-        let alt = x[idx::ALT];
-        let power = x[POWER];
-
-        let air = air_data(vt, alt, k.rho0_slug_per_ft3);
+        let air = air_data(a.vt_fps, a.alt_ft, k.rho0_slug_per_ft3);
         let cpow = engine::commanded_power_pct(u[ctrl::THROTTLE]);
-        let power_dot = engine::power_rate_pct_ps(power, cpow);
-        let thrust = engine::thrust_lbf(d, power, alt, air.mach);
+        let power_dot = engine::power_rate_pct_ps(a.power_pct, cpow);
+        let thrust = engine::thrust_lbf(d, a.power_pct, a.alt_ft, air.mach);
 
         let c = aero::coefficients(
             d,
             &aero::AeroInput {
-                vt_fps: vt,
-                alpha_deg: x[idx::ALPHA] * RTOD,
-                beta_deg: x[idx::BETA] * RTOD,
-                p_rps: x[idx::P],
-                q_rps: x[idx::Q],
-                r_rps: x[idx::R],
+                vt_fps: a.vt_fps,
+                alpha_deg: a.alpha_rad * RTOD,
+                beta_deg: a.beta_rad * RTOD,
+                p_rps: a.p_rps,
+                q_rps: a.q_rps,
+                r_rps: a.r_rps,
                 elevator_deg: u[ctrl::ELEVATOR],
                 aileron_deg: u[ctrl::AILERON],
                 rudder_deg: u[ctrl::RUDDER],
@@ -353,35 +486,19 @@ impl Aircraft for F16 {
 
         let qs = air.qbar_psf * k.wing_area_ft2;
         let qsb = qs * k.span_ft;
-        let fm = ForcesMoments {
-            fx_lbf: qs * c.cx + thrust,
-            fy_lbf: qs * c.cy,
-            fz_lbf: qs * c.cz,
-            l_ftlbf: qsb * c.cl,
-            m_ftlbf: qs * k.mean_chord_ft * c.cm,
-            n_ftlbf: qsb * c.cn,
-        };
-        let rb = flat_earth(x, &fm, &self.mass);
-
-        let mut xd = [0.0; 13];
-        xd[..12].copy_from_slice(&rb.xdot);
-        xd[POWER] = power_dot;
-        // Ground track = air-relative velocity + the air mass's (altitude is positive up).
-        let [wn, we, wd] = self.wind_ned_fps;
-        xd[idx::NORTH] += wn;
-        xd[idx::EAST] += we;
-        xd[idx::ALT] -= wd;
-        let g = k.g_fps2;
-        let outputs = [
-            -rb.az_fps2 / g,
-            rb.ay_fps2 / g,
-            air.mach,
-            air.qbar_psf,
-            thrust,
-        ];
-        Ok(Derivatives {
-            state_dot: xd,
-            outputs,
+        Ok(Loads {
+            fm: ForcesMoments {
+                fx_lbf: qs * c.cx + thrust,
+                fy_lbf: qs * c.cy,
+                fz_lbf: qs * c.cz,
+                l_ftlbf: qsb * c.cl,
+                m_ftlbf: qs * k.mean_chord_ft * c.cm,
+                n_ftlbf: qsb * c.cn,
+            },
+            power_dot_pct_ps: power_dot,
+            mach: air.mach,
+            qbar_psf: air.qbar_psf,
+            thrust_lbf: thrust,
         })
     }
 }

@@ -1,0 +1,137 @@
+//! The [`Airframe`] trait: an aircraft's forces and moments, separated from the equations
+//! of motion that integrate them.
+//!
+//! The book's F-16 subroutine fuses the two; acsim splits them so that one aerodynamic and
+//! engine model drives every set of equations of motion — the book's flat-Earth Euler-angle
+//! form ([`crate::F16`] itself), flat Earth with a quaternion
+//! ([`crate::flat_quaternion::FlatQuaternion`]) and the round, rotating Earth
+//! ([`crate::round_earth::RoundEarth`]) — with the same numbers.
+//!
+//! The air the airframe flies through moves: a steady wind (NED, the velocity of the air
+//! mass) and a [`Gust`] (body axes, e.g. Dryden turbulence) on top of it. The equations of
+//! motion form the velocity and body rates *relative to the local air* ([`AirRelative`])
+//! and pass them here (DESIGN §4.3: v_air = v_B − B·w).
+
+use crate::aircraft::{Aircraft, EnvelopeLimit};
+use crate::error::{DataError, ModelError};
+use crate::rigid_body::{ForcesMoments, MassProperties};
+
+/// Air-relative motion of the airframe: what its aerodynamics and engine see.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct AirRelative {
+    /// Airspeed (velocity relative to the local air), ft/s.
+    pub vt_fps: f64,
+    /// Angle of attack of the air-relative velocity, rad.
+    pub alpha_rad: f64,
+    /// Sideslip of the air-relative velocity, rad.
+    pub beta_rad: f64,
+    /// Body roll rate relative to the air, rad/s.
+    pub p_rps: f64,
+    /// Body pitch rate relative to the air, rad/s.
+    pub q_rps: f64,
+    /// Body yaw rate relative to the air, rad/s.
+    pub r_rps: f64,
+    /// Altitude above sea level (geodetic height on the round Earth), ft.
+    pub alt_ft: f64,
+    /// Engine power state, % (the F-16's lag state; 0 for airframes without one).
+    pub power_pct: f64,
+}
+
+impl AirRelative {
+    /// VT, α, β of a body-axis air-relative velocity `[u, v, w]`, ft/s (book eq. 2.3-6).
+    #[inline]
+    pub fn wind_axes(uvw_fps: [f64; 3]) -> (f64, f64, f64) {
+        let [u, v, w] = uvw_fps;
+        let vt = (u * u + v * v + w * w).sqrt();
+        (vt, w.atan2(u), (v / vt).asin())
+    }
+}
+
+/// Body-axis velocity `[u, v, w]`, ft/s, from VT, α, β (book eq. 2.3-5).
+#[inline]
+pub fn body_velocity_fps(vt_fps: f64, alpha_rad: f64, beta_rad: f64) -> [f64; 3] {
+    let (sa, ca) = libm::sincos(alpha_rad);
+    let (sb, cb) = libm::sincos(beta_rad);
+    [vt_fps * ca * cb, vt_fps * sb, vt_fps * sa * cb]
+}
+
+/// Forces and moments at one air-relative condition, plus the engine's state rate and the
+/// air data computed on the way.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Loads {
+    /// Aerodynamic + propulsive forces (no gravity) and moments about the c.g., body axes.
+    pub fm: ForcesMoments,
+    /// Rate of the engine power state, %/s.
+    pub power_dot_pct_ps: f64,
+    /// Mach number.
+    pub mach: f64,
+    /// Dynamic pressure, lbf/ft².
+    pub qbar_psf: f64,
+    /// Thrust, lbf.
+    pub thrust_lbf: f64,
+}
+
+/// Turbulent motion of the air relative to the mean (steady-wind) air mass, body axes.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct Gust {
+    /// Gust velocity `[u_g, v_g, w_g]`, ft/s.
+    pub velocity_body_fps: [f64; 3],
+    /// Rotational gust `[p_g, q_g, r_g]`, rad/s.
+    pub rate_body_rps: [f64; 3],
+}
+
+impl Gust {
+    /// Still air.
+    pub const ZERO: Gust = Gust {
+        velocity_body_fps: [0.0; 3],
+        rate_body_rps: [0.0; 3],
+    };
+
+    /// True when every component is exactly zero (the fast path of the models).
+    #[inline]
+    pub fn is_zero(&self) -> bool {
+        self.velocity_body_fps == [0.0; 3] && self.rate_body_rps == [0.0; 3]
+    }
+
+    /// Validate: every component finite.
+    pub fn checked(self) -> Result<Gust, DataError> {
+        const NAMES: [&str; 6] = [
+            "gust_u_fps",
+            "gust_v_fps",
+            "gust_w_fps",
+            "gust_p_rps",
+            "gust_q_rps",
+            "gust_r_rps",
+        ];
+        let all = [self.velocity_body_fps, self.rate_body_rps].concat();
+        match all.iter().position(|w| !w.is_finite()) {
+            None => Ok(self),
+            Some(i) => Err(DataError::NonFinite {
+                location: NAMES[i].to_string(),
+                value: all[i],
+            }),
+        }
+    }
+}
+
+/// An aircraft's force-and-moment model: aerodynamics and engine as functions of the
+/// air-relative motion and the controls, with the mass properties the equations of motion
+/// need. Implemented by [`crate::F16`] (whose own [`Aircraft`] impl is the book's flat-Earth
+/// Euler-angle form); its name, controls and [`Aircraft::set_gust`] serve every other set of
+/// equations of motion too.
+pub trait Airframe: Aircraft {
+    /// Data-envelope limits on VT (state 0), α (state 1), β (state 2) and the controls.
+    fn air_envelope(&self) -> &[EnvelopeLimit];
+    /// Mass, inertia, gravity constant and rotor momentum.
+    fn mass_properties(&self) -> &MassProperties;
+    /// Body position of the pilot station from the c.g., ft (x forward, y right, z down):
+    /// where the pilot's load factor is sensed ([`crate::sensors`]).
+    fn pilot_station_ft(&self) -> [f64; 3];
+    /// The steady wind `[north, east, down]`, ft/s: the velocity of the air mass.
+    fn wind_ned_fps(&self) -> [f64; 3];
+    /// The current gust.
+    fn gust(&self) -> Gust;
+    /// Forces, moments and engine rate at an air-relative condition. Errors outside the
+    /// model's domain (e.g. VT ≤ 0, altitude outside the atmosphere).
+    fn loads(&self, air: &AirRelative, u: &Self::Controls) -> Result<Loads, ModelError>;
+}

@@ -1,0 +1,44 @@
+//! Sensor models: what an accelerometer at a body position measures (DESIGN §4.3; Stevens &
+//! Lewis Sec. 2.x, the specific force at a point displaced from the c.g.).
+//!
+//! A rigid body's acceleration at body position **r** from the c.g. is
+//! a_c.g. + ω̇ × r + ω × (ω × r); an accelerometer senses the non-gravitational part
+//! (the *specific force*), so at **r** it reads
+//! `f(r) = F/m + ω̇ × r + ω × (ω × r)`, F the aerodynamic and propulsive force.
+
+/// Cross product `a × b`.
+#[inline]
+pub fn cross(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
+    [
+        a[1] * b[2] - a[2] * b[1],
+        a[2] * b[0] - a[0] * b[2],
+        a[0] * b[1] - a[1] * b[0],
+    ]
+}
+
+/// Specific force sensed by an accelerometer at body position `r_ft` (from the c.g.; x
+/// forward, y right, z down), body axes, ft/s².
+///
+/// `specific_force_cg_fps2` is F/m at the c.g.; `omega_rps` and `omega_dot_rps2` the body
+/// angular rate and acceleration (relative to inertial space).
+#[inline]
+pub fn accelerometer_fps2(
+    specific_force_cg_fps2: [f64; 3],
+    omega_rps: [f64; 3],
+    omega_dot_rps2: [f64; 3],
+    r_ft: [f64; 3],
+) -> [f64; 3] {
+    let tangential = cross(omega_dot_rps2, r_ft);
+    let centripetal = cross(omega_rps, cross(omega_rps, r_ft));
+    [
+        specific_force_cg_fps2[0] + tangential[0] + centripetal[0],
+        specific_force_cg_fps2[1] + tangential[1] + centripetal[1],
+        specific_force_cg_fps2[2] + tangential[2] + centripetal[2],
+    ]
+}
+
+/// Normal load factor (g, positive for a pull-up) from a specific force: −f_z / g.
+#[inline]
+pub fn normal_load_factor_g(specific_force_fps2: [f64; 3], g_fps2: f64) -> f64 {
+    -specific_force_fps2[2] / g_fps2
+}
