@@ -127,6 +127,14 @@ pub enum ModelError {
 #[derive(Debug, Error, Clone, PartialEq)]
 #[non_exhaustive]
 pub enum SimError {
+    /// The actuator list does not have one entry per control.
+    #[error("actuators: expected one entry per control ({expected}), got {got}")]
+    ActuatorCount {
+        /// Number of controls.
+        expected: usize,
+        /// Entries given.
+        got: usize,
+    },
     /// The model could not be evaluated during the step.
     #[error("at t = {t_s} s: {source}")]
     Model {

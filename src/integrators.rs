@@ -61,7 +61,18 @@ pub fn euler_step<V: StateVector, E>(
     x: &V,
     h: f64,
 ) -> Result<V, E> {
-    Ok(x.add_scaled(h, &f(x)?))
+    euler_step_at(|_, x| f(x), x, h)
+}
+
+/// One forward-Euler step of a time-varying right-hand side `f(τ, x)`, τ the offset into
+/// the step (here 0).
+#[inline]
+pub fn euler_step_at<V: StateVector, E>(
+    mut f: impl FnMut(f64, &V) -> Result<V, E>,
+    x: &V,
+    h: f64,
+) -> Result<V, E> {
+    Ok(x.add_scaled(h, &f(0.0, x)?))
 }
 
 /// One Heun (RK2) step.
@@ -71,8 +82,18 @@ pub fn rk2_step<V: StateVector, E>(
     x: &V,
     h: f64,
 ) -> Result<V, E> {
-    let k1 = f(x)?;
-    let k2 = f(&x.add_scaled(h, &k1))?;
+    rk2_step_at(|_, x| f(x), x, h)
+}
+
+/// One Heun (RK2) step of `f(τ, x)` (stages at τ = 0 and h).
+#[inline]
+pub fn rk2_step_at<V: StateVector, E>(
+    mut f: impl FnMut(f64, &V) -> Result<V, E>,
+    x: &V,
+    h: f64,
+) -> Result<V, E> {
+    let k1 = f(0.0, x)?;
+    let k2 = f(h, &x.add_scaled(h, &k1))?;
     let mut out = *x;
     for ((o, a), b) in out
         .as_mut_slice()
@@ -92,10 +113,22 @@ pub fn rk4_step<V: StateVector, E>(
     x: &V,
     h: f64,
 ) -> Result<V, E> {
-    let k1 = f(x)?;
-    let k2 = f(&x.add_scaled(0.5 * h, &k1))?;
-    let k3 = f(&x.add_scaled(0.5 * h, &k2))?;
-    let k4 = f(&x.add_scaled(h, &k3))?;
+    rk4_step_at(|_, x| f(x), x, h)
+}
+
+/// One classical RK4 step of `f(τ, x)` (stages at τ = 0, h/2, h/2, h): what a simulation
+/// uses when an input moves within the step (an actuator's exact response to a held
+/// command).
+#[inline]
+pub fn rk4_step_at<V: StateVector, E>(
+    mut f: impl FnMut(f64, &V) -> Result<V, E>,
+    x: &V,
+    h: f64,
+) -> Result<V, E> {
+    let k1 = f(0.0, x)?;
+    let k2 = f(0.5 * h, &x.add_scaled(0.5 * h, &k1))?;
+    let k3 = f(0.5 * h, &x.add_scaled(0.5 * h, &k2))?;
+    let k4 = f(h, &x.add_scaled(h, &k3))?;
     let mut out = *x;
     let h6 = h / 6.0;
     for (i, o) in out.as_mut_slice().iter_mut().enumerate() {
@@ -153,26 +186,45 @@ pub fn dopri5_step<V: StateVector, E>(
     rtol: f64,
     atol: f64,
 ) -> Result<(V, f64), E> {
-    let k1 = f(x)?;
-    let k2 = f(&combo(x, h, &[(A21, &k1)]))?;
-    let k3 = f(&combo(x, h, &[(A31, &k1), (A32, &k2)]))?;
-    let k4 = f(&combo(x, h, &[(A41, &k1), (A42, &k2), (A43, &k3)]))?;
-    let k5 = f(&combo(
+    dopri5_step_at(|_, x| f(x), x, h, rtol, atol)
+}
+
+/// [`dopri5_step`] of a time-varying right-hand side `f(τ, x)`, τ the offset into the step
+/// (the tableau's nodes c = 0, 1/5, 3/10, 4/5, 8/9, 1, 1).
+#[inline]
+pub fn dopri5_step_at<V: StateVector, E>(
+    mut f: impl FnMut(f64, &V) -> Result<V, E>,
+    x: &V,
+    h: f64,
+    rtol: f64,
+    atol: f64,
+) -> Result<(V, f64), E> {
+    let k1 = f(0.0, x)?;
+    let k2 = f(h / 5.0, &combo(x, h, &[(A21, &k1)]))?;
+    let k3 = f(0.3 * h, &combo(x, h, &[(A31, &k1), (A32, &k2)]))?;
+    let k4 = f(0.8 * h, &combo(x, h, &[(A41, &k1), (A42, &k2), (A43, &k3)]))?;
+    let k5 = f(
+        h * 8.0 / 9.0,
+        &combo(
         x,
         h,
         &[(A51, &k1), (A52, &k2), (A53, &k3), (A54, &k4)],
-    ))?;
-    let k6 = f(&combo(
-        x,
+    ),
+    )?;
+    let k6 = f(
         h,
-        &[(A61, &k1), (A62, &k2), (A63, &k3), (A64, &k4), (A65, &k5)],
-    ))?;
+        &combo(
+            x,
+            h,
+            &[(A61, &k1), (A62, &k2), (A63, &k3), (A64, &k4), (A65, &k5)],
+        ),
+    )?;
     let x_new = combo(
         x,
         h,
         &[(B1, &k1), (B3, &k3), (B4, &k4), (B5, &k5), (B6, &k6)],
     );
-    let k7 = f(&x_new)?;
+    let k7 = f(h, &x_new)?;
     let mut sum = 0.0;
     for i in 0..V::LEN {
         let err = h
@@ -231,6 +283,19 @@ pub fn rk45_integrate<V: StateVector, E>(
     rtol: f64,
     atol: f64,
 ) -> Result<AdaptiveOutcome<V>, AdaptiveError<E>> {
+    rk45_integrate_at(|_, x| f(x), x0, duration, h0, rtol, atol)
+}
+
+/// [`rk45_integrate`] of a time-varying right-hand side `f(τ, x)`, τ the offset into the
+/// interval.
+pub fn rk45_integrate_at<V: StateVector, E>(
+    mut f: impl FnMut(f64, &V) -> Result<V, E>,
+    x0: &V,
+    duration: f64,
+    h0: f64,
+    rtol: f64,
+    atol: f64,
+) -> Result<AdaptiveOutcome<V>, AdaptiveError<E>> {
     let mut x = *x0;
     let mut t = 0.0;
     // A non-positive or non-finite first step would never advance: start with the interval.
@@ -245,8 +310,9 @@ pub fn rk45_integrate<V: StateVector, E>(
     while t < duration {
         let last = t + h >= duration * (1.0 - 1e-14);
         let h_try = if last { duration - t } else { h };
-        let (x_new, err) =
-            dopri5_step(&mut f, &x, h_try, rtol, atol).map_err(AdaptiveError::Rhs)?;
+        let t_start = t;
+        let (x_new, err) = dopri5_step_at(|tau, x| f(t_start + tau, x), &x, h_try, rtol, atol)
+            .map_err(AdaptiveError::Rhs)?;
         let factor = if !err.is_finite() {
             0.2
         } else if err == 0.0 {

@@ -21,6 +21,7 @@
 //! ```
 #![warn(missing_docs)]
 
+pub mod actuator;
 pub mod aircraft;
 pub mod airframe;
 pub mod atmosphere;
@@ -44,6 +45,7 @@ pub mod transport;
 pub mod trim;
 pub mod vector;
 
+pub use actuator::Actuator;
 pub use aircraft::{Aircraft, Derivatives, EnvelopeLimit, VarInfo, VarKind};
 pub use airframe::{AirRelative, Airframe, Gust, Loads};
 pub use error::{DataError, ModelError, SimError};

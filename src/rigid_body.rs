@@ -143,27 +143,23 @@ pub fn flat_earth(x: &[f64], fm: &ForcesMoments, mp: &MassProperties) -> RigidBo
     let udot = r * v - q * w - g * sth + ax;
     let vdot = p * w - r * u + gcth * sph + ay;
     let wdot = q * u - p * v + gcth * cph + az;
-    let dum = u * u + w * w;
-    // Each divisor once (divisions dominate this function's latency).
-    let inv_dum = 1.0 / dum;
-    let inv_cth = 1.0 / cth;
-
     let mut xd = [0.0; RIGID_BODY_STATES];
-    xd[idx::VT] = (u * udot + v * vdot + w * wdot) / vt;
-    xd[idx::ALPHA] = (u * wdot - w * udot) * inv_dum;
-    xd[idx::BETA] = (vt * vdot - v * xd[idx::VT]) * cbta * inv_dum;
+    let [vt_dot, alpha_dot, beta_dot] =
+        wind_axis_rates(vt, cbta, [u, v, w], [udot, vdot, wdot]);
+    xd[idx::VT] = vt_dot;
+    xd[idx::ALPHA] = alpha_dot;
+    xd[idx::BETA] = beta_dot;
+    let inv_cth = 1.0 / cth;
 
     // Euler-angle kinematics (eq. 1.4-4).
     xd[idx::PHI] = p + (sth * inv_cth) * (qsph + r * cph);
     xd[idx::THETA] = q * cph - r * sph;
     xd[idx::PSI] = (qsph + r * cph) * inv_cth;
 
-    // Moment equations with the c1..c9 constants (eq. 2.5-19), engine momentum hx.
-    let c = &mp.inertia.c;
-    let hx = mp.hx_slug_ft2_ps;
-    xd[idx::P] = (c[1] * p + c[0] * r + c[3] * hx) * q + c[2] * fm.l_ftlbf + c[3] * fm.n_ftlbf;
-    xd[idx::Q] = (c[4] * p - c[6] * hx) * r + c[5] * (r * r - p * p) + c[6] * fm.m_ftlbf;
-    xd[idx::R] = (c[7] * p - c[1] * r + c[8] * hx) * q + c[3] * fm.l_ftlbf + c[8] * fm.n_ftlbf;
+    let [pdot, qdot, rdot] = angular_acceleration([p, q, r], fm, mp);
+    xd[idx::P] = pdot;
+    xd[idx::Q] = qdot;
+    xd[idx::R] = rdot;
 
     // Navigation: body velocity rotated to NED; altitude rate positive up.
     let t1 = sph * cpsi;
@@ -187,6 +183,36 @@ pub fn flat_earth(x: &[f64], fm: &ForcesMoments, mp: &MassProperties) -> RigidBo
         ay_fps2: ay,
         az_fps2: az,
     }
+}
+
+/// Rates of VT, α and β from the body velocity `[u, v, w]` and its rate (book eq. 2.3-6
+/// differentiated, as in subroutine F); `cos_beta` = cos β.
+#[inline]
+pub fn wind_axis_rates(vt: f64, cos_beta: f64, uvw: [f64; 3], uvw_dot: [f64; 3]) -> [f64; 3] {
+    let [u, v, w] = uvw;
+    let [udot, vdot, wdot] = uvw_dot;
+    // Each divisor once (divisions dominate this function's latency).
+    let inv_dum = 1.0 / (u * u + w * w);
+    let vt_dot = (u * udot + v * vdot + w * wdot) / vt;
+    [
+        vt_dot,
+        (u * wdot - w * udot) * inv_dum,
+        (vt * vdot - v * vt_dot) * cos_beta * inv_dum,
+    ]
+}
+
+/// Body angular acceleration `[ṗ, q̇, ṙ]` from the moment equations with the c1..c9
+/// constants (eq. 2.5-19) and the rotor momentum hx along body x.
+#[inline]
+pub fn angular_acceleration(pqr: [f64; 3], fm: &ForcesMoments, mp: &MassProperties) -> [f64; 3] {
+    let [p, q, r] = pqr;
+    let c = &mp.inertia.c;
+    let hx = mp.hx_slug_ft2_ps;
+    [
+        (c[1] * p + c[0] * r + c[3] * hx) * q + c[2] * fm.l_ftlbf + c[3] * fm.n_ftlbf,
+        (c[4] * p - c[6] * hx) * r + c[5] * (r * r - p * p) + c[6] * fm.m_ftlbf,
+        (c[7] * p - c[1] * r + c[8] * hx) * q + c[3] * fm.l_ftlbf + c[8] * fm.n_ftlbf,
+    ]
 }
 
 #[cfg(test)]

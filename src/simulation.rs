@@ -12,10 +12,11 @@
 
 use core::fmt;
 
+use crate::actuator::Actuator;
 use crate::aircraft::{Aircraft, Derivatives};
 use crate::error::{ModelError, SimError};
 use crate::integrators::{
-    euler_step, rk2_step, rk45_integrate, rk4_step, AdaptiveError, Integrator,
+    euler_step_at, rk2_step_at, rk45_integrate_at, rk4_step_at, AdaptiveError, Integrator,
 };
 use crate::vector::StateVector;
 
@@ -127,8 +128,11 @@ impl fmt::Display for Event {
 pub struct SimSnapshot<S, C> {
     /// State vector.
     pub state: S,
-    /// Controls.
+    /// Controls (the commands, when actuators are on).
     pub controls: C,
+    /// Control positions the aircraft sees: the actuators' states (equal to `controls` for
+    /// channels without an actuator).
+    pub surfaces: C,
     /// Start time, s.
     pub t0_s: f64,
     /// Time at the last change of step size, s.
@@ -162,6 +166,8 @@ pub struct Simulation<A: Aircraft> {
     aircraft: A,
     state: A::State,
     controls: A::Controls,
+    surfaces: A::Controls,
+    actuators: Vec<Option<Actuator>>,
     config: SimConfig,
     t0_s: f64,
     // Time is base_t_s + base_steps * last_dt_s: exact multiples of dt, never accumulated.
@@ -218,6 +224,8 @@ impl<A: Aircraft> Simulation<A> {
             aircraft,
             state,
             controls,
+            surfaces: controls,
+            actuators: Vec::new(),
             config,
             t0_s,
             base_t_s: t0_s,
@@ -252,6 +260,68 @@ impl<A: Aircraft> Simulation<A> {
         &self.controls
     }
 
+    /// Control positions the aircraft sees: the actuator states (the controls themselves
+    /// for channels without an actuator).
+    pub fn surfaces(&self) -> &A::Controls {
+        &self.surfaces
+    }
+
+    /// The actuator channels, in control order (empty: no actuators).
+    pub fn actuators(&self) -> &[Option<Actuator>] {
+        &self.actuators
+    }
+
+    /// Put actuators on the controls (one entry per control, `None` for a direct channel;
+    /// an empty list removes them). The surfaces start at the current controls, clipped to
+    /// the position limits.
+    pub fn set_actuators(&mut self, actuators: Vec<Option<Actuator>>) -> Result<(), SimError> {
+        let n = self.aircraft.control_info().len();
+        if !actuators.is_empty() && actuators.len() != n {
+            return Err(SimError::ActuatorCount {
+                expected: n,
+                got: actuators.len(),
+            });
+        }
+        let mut surfaces = self.controls;
+        for (s, a) in surfaces.as_mut_slice().iter_mut().zip(&actuators) {
+            if let Some(a) = a {
+                *s = a.clamp(*s);
+            }
+        }
+        self.aircraft
+            .derivatives(&self.state, &surfaces)
+            .map_err(|source| SimError::Model {
+                t_s: self.time_s(),
+                source,
+            })?;
+        self.actuators = actuators;
+        self.surfaces = surfaces;
+        Ok(())
+    }
+
+    /// [`Simulation::set_actuators`], builder style.
+    pub fn with_actuators(mut self, actuators: Vec<Option<Actuator>>) -> Result<Self, SimError> {
+        self.set_actuators(actuators)?;
+        Ok(self)
+    }
+
+    /// The surfaces `tau_s` into a step from `start` under the held commands.
+    #[inline]
+    fn surfaces_after(&self, start: &A::Controls, tau_s: f64) -> A::Controls {
+        let mut out = self.controls;
+        for ((o, s0), a) in out
+            .as_mut_slice()
+            .iter_mut()
+            .zip(start.as_slice())
+            .zip(&self.actuators)
+        {
+            if let Some(a) = a {
+                *o = a.position_after(*s0, *o, tau_s);
+            }
+        }
+        out
+    }
+
     /// The aircraft.
     pub fn aircraft(&self) -> &A {
         &self.aircraft
@@ -260,7 +330,7 @@ impl<A: Aircraft> Simulation<A> {
     /// Replace the aircraft (e.g. the same one in a new wind) between steps; the model must
     /// be evaluable at the current state, else the old aircraft is kept.
     pub fn set_aircraft(&mut self, aircraft: A) -> Result<(), ModelError> {
-        aircraft.derivatives(&self.state, &self.controls)?;
+        aircraft.derivatives(&self.state, &self.surfaces)?;
         self.aircraft = aircraft;
         Ok(())
     }
@@ -285,6 +355,7 @@ impl<A: Aircraft> Simulation<A> {
         SimSnapshot {
             state: self.state,
             controls: self.controls,
+            surfaces: self.surfaces,
             t0_s: self.t0_s,
             base_t_s: self.base_t_s,
             base_steps: self.base_steps,
@@ -315,14 +386,50 @@ impl<A: Aircraft> Simulation<A> {
                 value: snap.last_dt_s.min(snap.rk45_h_s),
             });
         }
+        if let Some(i) = snap.surfaces.first_non_finite() {
+            return Err(SimError::Model {
+                t_s: snap.base_t_s,
+                source: ModelError::NonFinite {
+                    kind: "surface",
+                    name: self.aircraft.control_info()[i].name,
+                    value: snap.surfaces.as_slice()[i],
+                },
+            });
+        }
+        let surfaces = if self.actuators.is_empty() {
+            snap.controls
+        } else {
+            snap.surfaces
+        };
+        for ((s, a), info) in surfaces
+            .as_slice()
+            .iter()
+            .zip(&self.actuators)
+            .zip(self.aircraft.control_info())
+        {
+            if let Some(a) = a {
+                if !(a.min..=a.max).contains(s) {
+                    return Err(SimError::Model {
+                        t_s: snap.base_t_s,
+                        source: ModelError::OutOfDomain {
+                            name: info.name,
+                            value: *s,
+                            min: a.min,
+                            max: a.max,
+                        },
+                    });
+                }
+            }
+        }
         self.aircraft
-            .derivatives(&snap.state, &snap.controls)
+            .derivatives(&snap.state, &surfaces)
             .map_err(|source| SimError::Model {
                 t_s: snap.base_t_s,
                 source,
             })?;
         self.state = snap.state;
         self.controls = snap.controls;
+        self.surfaces = surfaces;
         self.t0_s = snap.t0_s;
         self.base_t_s = snap.base_t_s;
         self.base_steps = snap.base_steps;
@@ -334,9 +441,9 @@ impl<A: Aircraft> Simulation<A> {
         Ok(())
     }
 
-    /// Derivatives and outputs at the current state and controls.
+    /// Derivatives and outputs at the current state and surface positions.
     pub fn derivatives(&self) -> Result<Derivatives<A::State, A::Outputs>, ModelError> {
-        self.aircraft.derivatives(&self.state, &self.controls)
+        self.aircraft.derivatives(&self.state, &self.surfaces)
     }
 
     /// Set the controls (held until changed). Non-finite values are rejected and the old
@@ -350,13 +457,16 @@ impl<A: Aircraft> Simulation<A> {
             });
         }
         self.controls = controls;
+        if self.actuators.is_empty() {
+            self.surfaces = controls;
+        }
         Ok(())
     }
 
     /// Replace the state (e.g. a reset); the model must be evaluable there, else the old
     /// state is kept. Clears the end of flight.
     pub fn set_state(&mut self, state: A::State) -> Result<(), ModelError> {
-        self.aircraft.derivatives(&state, &self.controls)?;
+        self.aircraft.derivatives(&state, &self.surfaces)?;
         self.state = state;
         self.end = None;
         self.outside = 0;
@@ -380,13 +490,23 @@ impl<A: Aircraft> Simulation<A> {
         }
         let t_s = self.time_s();
         let ac = &self.aircraft;
-        let u = self.controls;
-        let f = |x: &A::State| ac.derivatives(x, &u).map(|d| d.state_dot);
+        let start = self.surfaces;
+        let direct = self.actuators.is_empty();
+        // The right-hand side at offset τ into the step: the surfaces move exactly (closed
+        // form) under the held commands while the integrator samples them.
+        let f = |tau: f64, x: &A::State| {
+            let u = if direct {
+                start
+            } else {
+                self.surfaces_after(&start, tau)
+            };
+            ac.derivatives(x, &u).map(|d| d.state_dot)
+        };
         let model_err = |source| SimError::Model { t_s, source };
         let mut rk45_h = self.rk45_h_s;
         let new_state = match self.config.integrator {
             Integrator::Rk45 { rtol, atol } => {
-                let out = rk45_integrate(f, &self.state, dt_s, rk45_h, rtol, atol).map_err(
+                let out = rk45_integrate_at(f, &self.state, dt_s, rk45_h, rtol, atol).map_err(
                     |e| match e {
                         AdaptiveError::Rhs(source) => model_err(source),
                         AdaptiveError::StepSizeTooSmall { t_s: dt, h_s } => {
@@ -395,7 +515,9 @@ impl<A: Aircraft> Simulation<A> {
                     },
                 )?;
                 rk45_h = out.next_h_s;
-                out.x
+                let mut x = out.x;
+                self.aircraft.project_state(&mut x);
+                x
             }
             method => {
                 // Tolerate a few ulps of jitter in dt (FMI masters produce it).
@@ -404,14 +526,17 @@ impl<A: Aircraft> Simulation<A> {
                     .max(1.0) as u64;
                 let h = dt_s / n as f64;
                 let mut x = self.state;
-                let mut f = f;
-                for _ in 0..n {
+                let f = f;
+                for k in 0..n {
+                    let t_sub = k as f64 * h;
+                    let g = |tau: f64, x: &A::State| f(t_sub + tau, x);
                     x = match method {
-                        Integrator::Euler => euler_step(&mut f, &x, h),
-                        Integrator::Rk2 => rk2_step(&mut f, &x, h),
-                        _ => rk4_step(&mut f, &x, h),
+                        Integrator::Euler => euler_step_at(g, &x, h),
+                        Integrator::Rk2 => rk2_step_at(g, &x, h),
+                        _ => rk4_step_at(g, &x, h),
                     }
                     .map_err(model_err)?;
+                    self.aircraft.project_state(&mut x);
                     if let Some(i) = x.first_non_finite() {
                         return Err(SimError::NonFiniteState {
                             t_s,
@@ -430,6 +555,9 @@ impl<A: Aircraft> Simulation<A> {
         }
         // Commit.
         self.state = new_state;
+        if !direct {
+            self.surfaces = self.surfaces_after(&start, dt_s);
+        }
         self.rk45_h_s = rk45_h;
         if dt_s == self.last_dt_s {
             self.base_steps += 1;
@@ -497,7 +625,7 @@ impl<A: Aircraft> Simulation<A> {
     fn check_envelope(&mut self) {
         let t_s = self.time_s();
         for (i, lim) in self.aircraft.envelope().iter().enumerate().take(64) {
-            let value = lim.value(&self.state, &self.controls);
+            let value = lim.value(&self.state, &self.surfaces);
             let bit = 1u64 << i;
             let was_outside = self.outside & bit != 0;
             let inside = lim.contains(value);

@@ -899,6 +899,7 @@ impl<A: FmuAircraft> Slave for Instance<A> {
         let snap = SimSnapshot {
             state,
             controls,
+            surfaces: controls,
             t0_s: s.t0_s,
             base_t_s: s.base_t_s,
             base_steps: s.base_steps,
