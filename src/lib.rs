@@ -26,9 +26,12 @@ pub mod atmosphere;
 pub mod error;
 pub mod f16_model;
 pub mod free_body;
+pub mod geodesy;
+pub mod gravity;
 pub mod integrators;
 pub mod linearize;
 pub mod modes;
+pub mod quaternion;
 #[cfg(feature = "rerun")]
 pub mod recording;
 pub mod rigid_body;
@@ -46,6 +49,7 @@ pub use aircraft::{Aircraft, Derivatives, EnvelopeLimit, VarInfo, VarKind};
 pub use error::{DataError, ModelError, SimError};
 pub use f16_model::{DataVariant, F16Data, InertiaForm, F16};
 pub use integrators::Integrator;
+pub use quaternion::Quaternion;
 pub use simulation::{
     EnvelopePolicy, Event, EventKind, SimConfig, SimSnapshot, Simulation, StepStatus,
 };
