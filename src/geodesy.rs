@@ -126,9 +126,10 @@ pub fn geodetic_to_ecef(lat_rad: f64, lon_rad: f64, h_ft: f64) -> [f64; 3] {
 /// `(a cosβ, b sinβ)` in the meridian plane, where the offset to the point is along the
 /// normal: `f(β) = a ρ sinβ − b z cosβ − (a² − b²) sinβ cosβ = 0` (ρ = √(x² + y²)), started
 /// at the point's own direction `β₀ = atan2(a z, b ρ)` and iterated to machine precision
-/// (three to four steps at any height from −a/2 to far above the Earth). Then
+/// (at most three steps from r = a/2 to r = 100 a). Then
 /// `tanφ = (a/b) tanβ` and `h = ρ cosφ + z sinφ − a √(1 − e² sin²φ)`, a form whose error does
-/// not grow with the latitude error. Poles and the equator are exact
+/// not grow with the latitude error (evaluated as offsets from the foot point). Poles and
+/// the equator are exact
 /// (longitude 0 on the axis). Accuracy: a few 1e-9 ft in height and ~1e-16 rad in latitude
 /// (the rounding of the inputs).
 pub fn ecef_to_geodetic(p_ft: [f64; 3]) -> (f64, f64, f64) {
@@ -154,7 +155,11 @@ pub fn ecef_to_geodetic(p_ft: [f64; 3]) -> (f64, f64, f64) {
     let (sb, cb) = beta.sin_cos();
     let lat_abs = (a * sb).atan2(b * cb);
     let (sl, cl) = lat_abs.sin_cos();
-    let h = rho * cl + za * sl - a * (1.0 - ECCENTRICITY_SQ * sl * sl).sqrt();
+    // h = ρ cosφ + z sinφ − a √(1 − e² sin²φ), written as the two offsets from the foot
+    // point projected on the normal: the differences are small, so the rounding of the
+    // ~2e7 ft products enters about once (≈ 1 ulp) instead of three times.
+    let n = a / (1.0 - ECCENTRICITY_SQ * sl * sl).sqrt();
+    let h = (rho - n * cl) * cl + (za - n * (1.0 - ECCENTRICITY_SQ) * sl) * sl;
     let lon = y.atan2(x);
     (lat_abs.copysign(z), lon, h)
 }

@@ -16,10 +16,10 @@
 //! `g′ = g − ω_E × (ω_E × p)` adds the centrifugal term of the rotating frame; it is what a
 //! plumb line shows and, at sea level, is nearly normal to the ellipsoid.
 //!
-//! Truncating the field at J2 leaves out J4 ≈ −1.6e-6 and higher terms: against the WGS-84
+//! Truncating the field at J2 leaves out J4 ≈ −2.37e-6 and higher terms: against the WGS-84
 //! normal gravity (Somigliana's closed form, exact for the level ellipsoid) the sea-level g′
-//! here is low by about 4.5e-6 relative at the equator and 1.2e-5 at the poles (tested in
-//! `tests/geodesy.rs`).
+//! here is low by 5.6e-6 relative at the equator and 1.31e-5 at the poles, and its direction
+//! is within 6.4e-6 rad (1.3″) of the ellipsoid normal (tested in `tests/geodesy.rs`).
 
 use crate::geodesy::{
     check_range, geocentric_latitude_rad, geodetic_to_ecef, sea_level_radius_ft, GeodesyError,
