@@ -74,7 +74,7 @@ pub const MIN_ALT_FT: f64 = -0.5 * EQUATORIAL_RADIUS_FT;
 /// [`GeodesyError`] naming `lat_deg` or `alt_ft` when it is not finite or out of range.
 pub fn gravity_at(lat_deg: f64, alt_ft: f64) -> Result<GravitySummary, GeodesyError> {
     let lat_deg = check_range("lat_deg", lat_deg, -90.0, 90.0)?;
-    let alt_ft = check_range("alt_ft", alt_ft, MIN_ALT_FT, f64::MAX)?;
+    let alt_ft = check_range("alt_ft", alt_ft, MIN_ALT_FT, f64::INFINITY)?;
     let lat_rad = lat_deg.to_radians();
     let p = geodetic_to_ecef(lat_rad, 0.0, alt_ft);
     let lat_c = geocentric_latitude_rad(lat_rad, alt_ft);

@@ -6,6 +6,7 @@
 mod choice;
 mod derivatives;
 mod error;
+mod gravity;
 mod linearize_cmd;
 mod record;
 mod simulate;
@@ -33,6 +34,8 @@ enum Command {
     Trim(trim_cmd::TrimArgs),
     /// Linearize about a trim (or a given point): A, B, C, D and modes.
     Linearize(linearize_cmd::LinearizeArgs),
+    /// Gravity of the oblate, rotating Earth (J2, WGS-84) at a geodetic latitude and altitude.
+    Gravity(gravity::GravityArgs),
 }
 
 fn run(cli: Cli) -> Result<String, CliError> {
@@ -41,6 +44,7 @@ fn run(cli: Cli) -> Result<String, CliError> {
         Command::Simulate(a) => a.aircraft.build()?.dispatch(a),
         Command::Trim(a) => a.aircraft.build()?.dispatch(a),
         Command::Linearize(a) => a.aircraft.build()?.dispatch(a),
+        Command::Gravity(a) => a.run(),
     }
 }
 
