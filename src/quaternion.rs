@@ -205,6 +205,9 @@ impl Quaternion {
 
     /// The Hamilton product `self ⊗ rhs` (also the `*` operator). For attitudes,
     /// `q_ab ⊗ q_bc = q_ac` (a → b, then b → c).
+    // `Mul` is implemented too (forwarding here); the inherent method works without
+    // importing the trait.
+    #[allow(clippy::should_implement_trait)]
     #[inline]
     pub fn mul(self, rhs: Quaternion) -> Self {
         let (a, b) = (self, rhs);
