@@ -24,6 +24,8 @@ pub enum VarKind {
     State(usize),
     /// A control input, by index.
     Control(usize),
+    /// A model output, by index (e.g. α on the round Earth, whose state is u, v, w).
+    Output(usize),
 }
 
 /// One limit of an aircraft's data envelope: the range in which its data are valid.
@@ -40,11 +42,26 @@ pub struct EnvelopeLimit {
 }
 
 impl EnvelopeLimit {
-    /// The value this limit checks, read from a state and control vector.
+    /// The value this limit checks, read from a state and control vector (NaN for an
+    /// output limit: use [`EnvelopeLimit::value_with`]).
     pub fn value<S: StateVector, C: StateVector>(&self, x: &S, u: &C) -> f64 {
         match self.var {
             VarKind::State(i) => x.as_slice()[i],
             VarKind::Control(i) => u.as_slice()[i],
+            VarKind::Output(_) => f64::NAN,
+        }
+    }
+
+    /// The value this limit checks, from state, controls and (for output limits) outputs.
+    pub fn value_with<S: StateVector, C: StateVector, O: StateVector>(
+        &self,
+        x: &S,
+        u: &C,
+        outputs: Option<&O>,
+    ) -> f64 {
+        match self.var {
+            VarKind::Output(i) => outputs.map_or(f64::NAN, |y| y.as_slice()[i]),
+            _ => self.value(x, u),
         }
     }
 
@@ -85,8 +102,9 @@ pub trait Aircraft: Clone + Send + Sync + core::fmt::Debug {
     fn output_info(&self) -> &'static [VarInfo];
     /// The data envelope: leaving it is reported by the simulation, never clipped.
     fn envelope(&self) -> &[EnvelopeLimit];
-    /// Index of the altitude state (positive up, ft), used for ground contact.
-    fn altitude_index(&self) -> usize;
+    /// Index of the altitude state (positive up, ft), if the model has one; models without
+    /// (round Earth) override [`Aircraft::altitude_ft`].
+    fn altitude_index(&self) -> Option<usize>;
     /// Decoupled sub-models for linear analysis (e.g. longitudinal and lateral).
     fn partitions(&self) -> &'static [crate::linearize::Partition] {
         &[]
@@ -95,7 +113,8 @@ pub trait Aircraft: Clone + Send + Sync + core::fmt::Debug {
     /// Altitude (positive up, ft) at state `x`, for ground contact and air data. The default
     /// reads [`Aircraft::altitude_index`]; round-Earth models compute the geodetic height.
     fn altitude_ft(&self, x: &Self::State) -> f64 {
-        x.as_slice()[self.altitude_index()]
+        self.altitude_index()
+            .map_or(f64::NAN, |i| x.as_slice()[i])
     }
     /// Airspeed (ft/s) at state `x`, e.g. for turbulence scale lengths. The default reads
     /// state 0 (VT in every wind-axis model).

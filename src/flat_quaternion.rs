@@ -166,8 +166,8 @@ impl<A: Airframe> Aircraft for FlatQuaternion<A> {
         // VT, α, β are states 0..2 here as in the Euler form; the rest are controls.
         self.airframe.air_envelope()
     }
-    fn altitude_index(&self) -> usize {
-        idx::ALT
+    fn altitude_index(&self) -> Option<usize> {
+        Some(idx::ALT)
     }
     fn supports_gusts(&self) -> bool {
         self.airframe.supports_gusts()

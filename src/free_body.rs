@@ -73,8 +73,8 @@ impl Aircraft for FreeBody {
     fn envelope(&self) -> &[EnvelopeLimit] {
         &[]
     }
-    fn altitude_index(&self) -> usize {
-        idx::ALT
+    fn altitude_index(&self) -> Option<usize> {
+        Some(idx::ALT)
     }
 
     fn derivatives(

@@ -27,6 +27,7 @@ pub mod airframe;
 pub mod atmosphere;
 pub mod error;
 pub mod f16_model;
+pub mod flat_quaternion;
 pub mod free_body;
 pub mod geodesy;
 pub mod gravity;
@@ -37,6 +38,7 @@ pub mod quaternion;
 #[cfg(feature = "rerun")]
 pub mod recording;
 pub mod rigid_body;
+pub mod round_earth;
 pub mod schedule;
 pub mod sensors;
 pub mod simulation;

@@ -624,8 +624,21 @@ impl<A: Aircraft> Simulation<A> {
 
     fn check_envelope(&mut self) {
         let t_s = self.time_s();
+        let needs_outputs = self
+            .aircraft
+            .envelope()
+            .iter()
+            .any(|l| matches!(l.var, crate::aircraft::VarKind::Output(_)));
+        let outputs = if needs_outputs {
+            self.derivatives().ok().map(|d| d.outputs)
+        } else {
+            None
+        };
         for (i, lim) in self.aircraft.envelope().iter().enumerate().take(64) {
-            let value = lim.value(&self.state, &self.surfaces);
+            let value = lim.value_with(&self.state, &self.surfaces, outputs.as_ref());
+            if value.is_nan() {
+                continue;
+            }
             let bit = 1u64 << i;
             let was_outside = self.outside & bit != 0;
             let inside = lim.contains(value);

@@ -74,8 +74,8 @@ impl Aircraft for Linear {
     fn envelope(&self) -> &[EnvelopeLimit] {
         &[]
     }
-    fn altitude_index(&self) -> usize {
-        0
+    fn altitude_index(&self) -> Option<usize> {
+        Some(0)
     }
     fn derivatives(
         &self,

@@ -197,8 +197,8 @@ impl Aircraft for Transport {
     fn envelope(&self) -> &[EnvelopeLimit] {
         &self.envelope
     }
-    fn altitude_index(&self) -> usize {
-        idx::ALT
+    fn altitude_index(&self) -> Option<usize> {
+        Some(idx::ALT)
     }
     fn partitions(&self) -> &'static [crate::linearize::Partition] {
         &crate::linearize::TRANSPORT_PARTITIONS
