@@ -40,6 +40,7 @@ pub mod trajectory;
 pub mod transfer;
 pub mod transport;
 pub mod trim;
+pub mod turbulence;
 pub mod vector;
 
 pub use aircraft::{Aircraft, Derivatives, EnvelopeLimit, VarInfo, VarKind};
