@@ -16,13 +16,13 @@
 //! `H_q(s) = (s/V) / (1 + 4b s/(πV)) · H_w(s)` and `H_r(s) = −(s/V) / (1 + 3b s/(πV)) · H_v(s)`
 //! (the MIL-F-8785C signs, `q_g = ∂w_g/∂x`, `r_g = −∂v_g/∂x`), with `b` the wingspan.
 //!
-//! # Intensities and scale lengths (MIL-F-8785C §3.7.2.1–3.7.2.3)
+//! # Intensities and scale lengths (MIL-F-8785C §3.7.2; Figs. 7, 10, 11)
 //!
-//! - Low altitude, `h < 1000 ft`: `L_w = h`, `L_u = L_v = h / (0.177 + 0.000823 h)^1.2`,
+//! - Low altitude, `h ≤ 1000 ft` (Figs. 10, 11): `L_w = h`, `L_u = L_v = h / (0.177 + 0.000823 h)^1.2`,
 //!   `σ_w = 0.1 W20` with the wind at 20 ft `W20` = 15, 30, 45 kt (light, moderate, severe),
 //!   `σ_u = σ_v = σ_w / (0.177 + 0.000823 h)^0.4`. These formulas are singular at the ground,
 //!   so `h` is clamped to ≥ 10 ft (as JSBSim and MATLAB do).
-//! - High altitude, `h > 2000 ft`: `L_u = L_v = L_w = 1750 ft` and `σ_u = σ_v = σ_w` read from the
+//! - High altitude, `h ≥ 2000 ft`: `L_u = L_v = L_w = 1750 ft` and `σ_u = σ_v = σ_w` read from the
 //!   probability-of-exceedance chart (MIL-F-8785C Fig. 7) on the curves 10⁻² (light), 10⁻³
 //!   (moderate) and 10⁻⁵ (severe); see [`HIGH_ALTITUDE_ALT_FT`].
 //! - In between, each σ and L is interpolated linearly in `h` from its low-altitude value at
@@ -60,11 +60,11 @@
 //! Sources: MIL-F-8785C (1980) §3.7; MIL-HDBK-1797 (1997) App. A; J. Yeager, *Implementation
 //! and Testing of Turbulence Models for the F18-HARV Simulation*, NASA CR-1998-206937.
 
-use nalgebra::{SMatrix, SVector};
+use nalgebra::SMatrix;
 use thiserror::Error;
 
-/// One knot in ft/s (6076.115 ft / 3600 s).
-const FPS_PER_KT: f64 = 6076.115_485_564_3 / 3600.0;
+/// One knot in ft/s: 1852 m per hour, 0.3048 m per ft (both exact by definition).
+const FPS_PER_KT: f64 = 1852.0 / 0.3048 / 3600.0;
 
 /// Below this altitude the low-altitude formulas are used.
 pub const LOW_ALTITUDE_LIMIT_FT: f64 = 1000.0;
@@ -170,7 +170,7 @@ fn check(
 }
 
 /// Turbulence severity: the low-altitude wind at 20 ft and the high-altitude
-/// probability-of-exceedance curve (MIL-F-8785C §3.7.2.3, Fig. 7).
+/// probability-of-exceedance curve (MIL-F-8785C §3.7.2, Fig. 7).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
 pub enum Severity {
     /// No turbulence: gusts are zero and the state does not advance.
@@ -649,10 +649,7 @@ fn cholesky_clamped(q: &[[f64; 3]; 3]) -> [[f64; 3]; 3] {
     let mut l = [[0.0; 3]; 3];
     for i in 0..3 {
         for j in 0..=i {
-            let mut s = q[i][j];
-            for k in 0..j {
-                s -= l[i][k] * l[j][k];
-            }
+            let s = q[i][j] - (0..j).map(|k| l[i][k] * l[j][k]).sum::<f64>();
             if i == j {
                 l[i][i] = s.max(0.0).sqrt();
             } else if l[j][j] > 0.0 {
@@ -849,6 +846,7 @@ impl Dryden {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use nalgebra::SVector;
 
     #[test]
     fn xoshiro256pp_matches_the_reference_sequence() {
