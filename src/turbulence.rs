@@ -57,7 +57,7 @@
 //! plain-data [`DrydenState`], which round-trips bit-exactly through [`DrydenState::to_words`]
 //! and [`DrydenState::from_words`].
 //!
-//! Sources: MIL-F-8785C (1980) §3.7; MIL-HDBK-1797 (1997) App. A; J. Yeager, *Implementation
+//! Sources: MIL-F-8785C (1980) §3.7; MIL-HDBK-1797 (1997); J. Yeager, *Implementation
 //! and Testing of Turbulence Models for the F18-HARV Simulation*, NASA CR-1998-206937.
 
 use nalgebra::SMatrix;
