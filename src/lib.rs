@@ -48,6 +48,7 @@ pub mod trajectory;
 pub mod transfer;
 pub mod transport;
 pub mod trim;
+pub mod turbulence;
 pub mod vector;
 
 pub use actuator::Actuator;
