@@ -63,7 +63,11 @@ impl Actuator {
             return Err(bad("rate_limit_per_s", rate_limit_per_s, "must be > 0"));
         }
         if !(min.is_finite() && max.is_finite() && min < max) {
-            return Err(bad("min", min, "position limits must be finite with min < max"));
+            return Err(bad(
+                "min",
+                min,
+                "position limits must be finite with min < max",
+            ));
         }
         Ok(Actuator {
             tau_s,
@@ -110,7 +114,12 @@ impl Actuator {
 /// The F-16's channels in control order (throttle, elevator, aileron, rudder): the
 /// throttle has no servo (the engine's own lag is a state of the model).
 pub fn f16_actuators() -> Vec<Option<Actuator>> {
-    vec![None, Some(F16_ELEVATOR), Some(F16_AILERON), Some(F16_RUDDER)]
+    vec![
+        None,
+        Some(F16_ELEVATOR),
+        Some(F16_AILERON),
+        Some(F16_RUDDER),
+    ]
 }
 
 #[cfg(test)]

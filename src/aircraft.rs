@@ -113,8 +113,7 @@ pub trait Aircraft: Clone + Send + Sync + core::fmt::Debug {
     /// Altitude (positive up, ft) at state `x`, for ground contact and air data. The default
     /// reads [`Aircraft::altitude_index`]; round-Earth models compute the geodetic height.
     fn altitude_ft(&self, x: &Self::State) -> f64 {
-        self.altitude_index()
-            .map_or(f64::NAN, |i| x.as_slice()[i])
+        self.altitude_index().map_or(f64::NAN, |i| x.as_slice()[i])
     }
     /// Airspeed (ft/s) at state `x`, e.g. for turbulence scale lengths. The default reads
     /// state 0 (VT in every wind-axis model).

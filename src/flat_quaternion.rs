@@ -81,7 +81,11 @@ pub const OUTPUT_INFO: [VarInfo; 9] = [
     var("thrust_lbf", "lbf", "engine thrust"),
     var("an_pilot_g", "g", "normal load factor at the pilot station"),
     var("phi_rad", "rad", "roll angle (Euler, from the quaternion)"),
-    var("theta_rad", "rad", "pitch angle (Euler, from the quaternion)"),
+    var(
+        "theta_rad",
+        "rad",
+        "pitch angle (Euler, from the quaternion)",
+    ),
     var("psi_rad", "rad", "yaw angle (Euler, from the quaternion)"),
 ];
 
@@ -130,12 +134,7 @@ impl<A: Airframe> FlatQuaternion<A> {
 }
 
 fn quaternion(x: &QuatState) -> Quaternion {
-    Quaternion::new(
-        x[idx::Q0],
-        x[idx::Q0 + 1],
-        x[idx::Q0 + 2],
-        x[idx::Q0 + 3],
-    )
+    Quaternion::new(x[idx::Q0], x[idx::Q0 + 1], x[idx::Q0 + 2], x[idx::Q0 + 3])
 }
 
 /// Reject a quaternion far from unit norm (the state is normalized every step; a norm
@@ -220,7 +219,11 @@ impl<A: Airframe> Aircraft for FlatQuaternion<A> {
         let mp = self.airframe.mass_properties();
         let g = mp.g_fps2;
         let rm = mp.inv_mass_per_slug;
-        let f = [rm * loads.fm.fx_lbf, rm * loads.fm.fy_lbf, rm * loads.fm.fz_lbf];
+        let f = [
+            rm * loads.fm.fx_lbf,
+            rm * loads.fm.fy_lbf,
+            rm * loads.fm.fz_lbf,
+        ];
         // Gravity in body axes: B · [0, 0, g] (third column of B).
         let gb = [g * b[0][2], g * b[1][2], g * b[2][2]];
         let [p, qr, r] = pqr;

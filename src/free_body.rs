@@ -98,3 +98,36 @@ impl Aircraft for FreeBody {
         })
     }
 }
+
+/// The free body as an airframe: no aerodynamic or propulsive loads, so that the round-Earth
+/// and quaternion equations can be checked against their invariants with it.
+impl crate::airframe::Airframe for FreeBody {
+    fn air_envelope(&self) -> &[EnvelopeLimit] {
+        &[]
+    }
+    fn mass_properties(&self) -> &MassProperties {
+        &self.mass
+    }
+    fn pilot_station_ft(&self) -> [f64; 3] {
+        [0.0; 3]
+    }
+    fn wind_ned_fps(&self) -> [f64; 3] {
+        [0.0; 3]
+    }
+    fn gust(&self) -> crate::airframe::Gust {
+        crate::airframe::Gust::ZERO
+    }
+    fn loads(
+        &self,
+        _air: &crate::airframe::AirRelative,
+        _u: &[f64; 0],
+    ) -> Result<crate::airframe::Loads, ModelError> {
+        Ok(crate::airframe::Loads {
+            fm: ForcesMoments::default(),
+            power_dot_pct_ps: 0.0,
+            mach: 0.0,
+            qbar_psf: 0.0,
+            thrust_lbf: 0.0,
+        })
+    }
+}

@@ -205,11 +205,7 @@ pub fn dopri5_step_at<V: StateVector, E>(
     let k4 = f(0.8 * h, &combo(x, h, &[(A41, &k1), (A42, &k2), (A43, &k3)]))?;
     let k5 = f(
         h * 8.0 / 9.0,
-        &combo(
-        x,
-        h,
-        &[(A51, &k1), (A52, &k2), (A53, &k3), (A54, &k4)],
-    ),
+        &combo(x, h, &[(A51, &k1), (A52, &k2), (A53, &k3), (A54, &k4)]),
     )?;
     let k6 = f(
         h,

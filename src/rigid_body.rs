@@ -144,8 +144,7 @@ pub fn flat_earth(x: &[f64], fm: &ForcesMoments, mp: &MassProperties) -> RigidBo
     let vdot = p * w - r * u + gcth * sph + ay;
     let wdot = q * u - p * v + gcth * cph + az;
     let mut xd = [0.0; RIGID_BODY_STATES];
-    let [vt_dot, alpha_dot, beta_dot] =
-        wind_axis_rates(vt, cbta, [u, v, w], [udot, vdot, wdot]);
+    let [vt_dot, alpha_dot, beta_dot] = wind_axis_rates(vt, cbta, [u, v, w], [udot, vdot, wdot]);
     xd[idx::VT] = vt_dot;
     xd[idx::ALPHA] = alpha_dot;
     xd[idx::BETA] = beta_dot;

@@ -84,7 +84,11 @@ const fn var(name: &'static str, unit: &'static str, description: &'static str) 
 
 /// The state variables.
 pub const STATE_INFO: [VarInfo; 15] = [
-    var("x_eci_ft", "ft", "ECI position x (equator, Greenwich at angle 0)"),
+    var(
+        "x_eci_ft",
+        "ft",
+        "ECI position x (equator, Greenwich at angle 0)",
+    ),
     var("y_eci_ft", "ft", "ECI position y"),
     var("z_eci_ft", "ft", "ECI position z (spin axis, north)"),
     var("u_fps", "ft/s", "body x velocity relative to the Earth"),
@@ -115,7 +119,11 @@ pub const OUTPUT_INFO: [VarInfo; 18] = [
     var("lat_deg", "deg", "geodetic latitude"),
     var("lon_deg", "deg", "longitude"),
     var("alt_ft", "ft", "geodetic height above the WGS-84 ellipsoid"),
-    var("v_north_fps", "ft/s", "velocity north, relative to the Earth"),
+    var(
+        "v_north_fps",
+        "ft/s",
+        "velocity north, relative to the Earth",
+    ),
     var("v_east_fps", "ft/s", "velocity east, relative to the Earth"),
     var("v_down_fps", "ft/s", "velocity down, relative to the Earth"),
     var("phi_rad", "rad", "roll angle relative to local NED"),
@@ -127,18 +135,16 @@ pub const OUTPUT_INFO: [VarInfo; 18] = [
 /// attribute the difference from the flat-Earth model to each term.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub struct RoundEarthTerms {
-    /// Earth rotation: ω_E in the Coriolis, centripetal and kinematic terms (off: ω_E = 0).
+    /// Earth rotation in the Coriolis and kinematic terms (off: ω_E = 0 there, ECI = ECEF).
+    /// The gravity field stays the apparent gravity g′ = g − ω_E × (ω_E × p) either way:
+    /// the WGS-84 ellipsoid is a level surface of g′, so removing its centripetal part
+    /// would tilt "down" by up to 0.1° and say nothing about rotation.
     pub rotation: bool,
-    /// J2 oblateness in the gravitation (off: point mass GM/r²).
-    pub j2: bool,
 }
 
 impl Default for RoundEarthTerms {
     fn default() -> Self {
-        RoundEarthTerms {
-            rotation: true,
-            j2: true,
-        }
+        RoundEarthTerms { rotation: true }
     }
 }
 
@@ -245,17 +251,6 @@ impl<A: Airframe> RoundEarth<A> {
             EARTH_RATE_RPS
         } else {
             0.0
-        }
-    }
-
-    fn gravitation_fps2(&self, p_eci: [f64; 3]) -> [f64; 3] {
-        // J2 gravity is symmetric about the spin axis: the ECEF formula holds in ECI.
-        if self.terms.j2 {
-            gravitation_ecef_fps2(p_eci)
-        } else {
-            let r2 = p_eci[0] * p_eci[0] + p_eci[1] * p_eci[1] + p_eci[2] * p_eci[2];
-            let k = -crate::geodesy::GM_FT3PS2 / (r2 * r2.sqrt());
-            [k * p_eci[0], k * p_eci[1], k * p_eci[2]]
         }
     }
 
@@ -372,10 +367,12 @@ impl<A: Airframe> RoundEarth<A> {
         k: &Kinematics,
         u: &A::Controls,
     ) -> Result<(AirRelative, Loads), ModelError> {
-        let vt = (k.v_air[0] * k.v_air[0] + k.v_air[1] * k.v_air[1] + k.v_air[2] * k.v_air[2])
-            .sqrt();
-        check_open_domain("vt_fps", vt, 0.0, f64::INFINITY)?;
-        let (vt, alpha, beta) = AirRelative::wind_axes(k.v_air);
+        // The airframe's loads reject VT = 0 if they need airspeed; a body at rest has none.
+        let (vt, alpha, beta) = if k.v_air == [0.0; 3] {
+            (0.0, 0.0, 0.0)
+        } else {
+            AirRelative::wind_axes(k.v_air)
+        };
         let gr = self.airframe.gust().rate_body_rps;
         let w = [x[idx::P], x[idx::P + 1], x[idx::P + 2]];
         let w_air = sub(sub(w, k.omega_e_body), gr);
@@ -447,13 +444,8 @@ impl<A: Airframe> Aircraft for RoundEarth<A> {
         self.airframe.set_gust(gust)
     }
     fn project_state(&self, x: &mut RoundState) {
-        let q = Quaternion::new(
-            x[idx::Q0],
-            x[idx::Q0 + 1],
-            x[idx::Q0 + 2],
-            x[idx::Q0 + 3],
-        )
-        .normalized();
+        let q = Quaternion::new(x[idx::Q0], x[idx::Q0 + 1], x[idx::Q0 + 2], x[idx::Q0 + 3])
+            .normalized();
         x[idx::Q0..idx::Q0 + 4].copy_from_slice(&q.to_array());
     }
 
@@ -468,29 +460,30 @@ impl<A: Airframe> Aircraft for RoundEarth<A> {
         let (air, loads) = self.loads(x, &k, u)?;
         let mp = self.airframe.mass_properties();
         let rm = mp.inv_mass_per_slug;
-        let f = [rm * loads.fm.fx_lbf, rm * loads.fm.fy_lbf, rm * loads.fm.fz_lbf];
+        let f = [
+            rm * loads.fm.fx_lbf,
+            rm * loads.fm.fy_lbf,
+            rm * loads.fm.fz_lbf,
+        ];
 
         let we = self.earth_rate_rps();
         let omega_e = [0.0, 0.0, we];
         let p_eci = [x[0], x[1], x[2]];
         let v_b = [x[idx::U], x[idx::U + 1], x[idx::U + 2]];
         let w = [x[idx::P], x[idx::P + 1], x[idx::P + 2]];
-        // Apparent gravity: mass attraction minus the centripetal acceleration.
+        // Apparent gravity: J2 mass attraction (symmetric about the spin axis, so the ECEF
+        // formula holds in ECI) minus the centripetal acceleration of the true Earth rate.
+        let spin = [0.0, 0.0, EARTH_RATE_RPS];
         let g_app = sub(
-            self.gravitation_fps2(p_eci),
-            cross(omega_e, cross(omega_e, p_eci)),
+            gravitation_ecef_fps2(p_eci),
+            cross(spin, cross(spin, p_eci)),
         );
         let coriolis = cross(add(w, k.omega_e_body), v_b);
         let v_dot = add(sub(f, coriolis), mat_vec(&k.b, g_app));
         let w_dot = angular_acceleration(w, &loads.fm, mp);
         let p_dot = add(mat_t_vec(&k.b, v_b), cross(omega_e, p_eci));
-        let q_dot = Quaternion::new(
-            x[idx::Q0],
-            x[idx::Q0 + 1],
-            x[idx::Q0 + 2],
-            x[idx::Q0 + 3],
-        )
-        .derivative(w);
+        let q_dot = Quaternion::new(x[idx::Q0], x[idx::Q0 + 1], x[idx::Q0 + 2], x[idx::Q0 + 3])
+            .derivative(w);
 
         let mut xd = [0.0; 15];
         xd[idx::PX..idx::PX + 3].copy_from_slice(&p_dot);

@@ -340,22 +340,8 @@ pub fn dryden_sigma_p_rps(sigma_w_fps: f64, length_w_ft: f64, span_ft: f64) -> f
             .sqrt()
 }
 
-/// Gust velocities and angular rates along body axes.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct Gust {
-    /// `[u_g, v_g, w_g]`, ft/s.
-    pub velocity_body_fps: [f64; 3],
-    /// `[p_g, q_g, r_g]`, rad/s.
-    pub rate_body_rps: [f64; 3],
-}
-
-impl Gust {
-    /// No gust.
-    pub const ZERO: Gust = Gust {
-        velocity_body_fps: [0.0; 3],
-        rate_body_rps: [0.0; 3],
-    };
-}
+/// Gust velocities and angular rates along body axes (the type every model takes).
+pub use crate::airframe::Gust;
 
 /// SplitMix64 step (Steele, Lea & Flood 2014), used only to expand a seed.
 fn splitmix64(x: &mut u64) -> u64 {
