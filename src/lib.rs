@@ -23,6 +23,7 @@
 
 pub mod aircraft;
 pub mod atmosphere;
+pub mod autopilot;
 pub mod control;
 pub mod error;
 pub mod f16_model;

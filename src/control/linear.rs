@@ -176,9 +176,9 @@ pub fn loop_margins(t: &StateSpace) -> Option<LoopMargins> {
                     hi = mid;
                 }
             }
-            let p = 180.0 + l(lo).arg().to_degrees();
-            let p = (p + 180.0).rem_euclid(360.0) - 180.0;
-            if p.abs() < pm.abs() {
+            // Distance of the phase from ±180° (arg in (−180°, 180°]).
+            let p = 180.0 - l(lo).arg().to_degrees().abs();
+            if p < pm {
                 pm = p;
                 wc = lo;
             }

@@ -120,6 +120,9 @@ impl Pid {
         let u = v.clamp(self.out_min, self.out_max);
         let rate = self.ki_ps * error;
         let di = match self.anti_windup {
+            // Without integral action there is no integrator to keep from winding up (and
+            // back-calculation alone would build an offset that nothing removes).
+            _ if self.ki_ps == 0.0 => 0.0,
             AntiWindup::None => rate,
             AntiWindup::BackCalculation { tracking_gain_rps } => rate + tracking_gain_rps * (u - v),
             AntiWindup::Conditional => {
@@ -193,6 +196,16 @@ mod tests {
             (u, s) = pid.step(&s, 2.0 * n as f64 * 0.01, 0.0);
         }
         assert!((u - 1.0).abs() < 1e-6, "{u}");
+    }
+
+    #[test]
+    fn proportional_only_keeps_no_integral() {
+        let back = AntiWindup::BackCalculation {
+            tracking_gain_rps: 1.0,
+        };
+        let p = Pid::pi(1.0, 0.0, 0.1, -1.0, 1.0, back).unwrap();
+        let (u, s) = p.step(&PidState::default(), 5.0, 0.0);
+        assert_eq!((u, s.integral), (1.0, 0.0));
     }
 
     #[test]
