@@ -98,6 +98,27 @@ fn rows(r: &[Vec<f64>]) -> DMatrix<f64> {
     DMatrix::from_fn(r.len(), r[0].len(), |i, j| r[i][j])
 }
 
+/// Drop the controller states that nothing drives (an integrator whose gain is zero: its
+/// row of A and B is zero, it stays at zero and would only add a spurious root at 0).
+fn prune(c: StateSpace) -> StateSpace {
+    let keep: Vec<usize> = (0..c.n())
+        .filter(|&i| {
+            c.a.row(i)
+                .iter()
+                .chain(c.b.row(i).iter())
+                .any(|v| *v != 0.0)
+        })
+        .collect();
+    let all_in: Vec<usize> = (0..c.b.ncols()).collect();
+    let all_out: Vec<usize> = (0..c.c.nrows()).collect();
+    StateSpace {
+        a: select(&c.a, &keep, &keep),
+        b: select(&c.b, &keep, &all_in),
+        c: select(&c.c, &all_out, &keep),
+        d: c.d,
+    }
+}
+
 fn close(plant: &StateSpace, ctrl: &StateSpace) -> StateSpace {
     let s = ctrl.after(plant);
     let m = s.b.ncols();
@@ -157,7 +178,7 @@ pub fn analyze(f16: &F16, tp: &TrimPoint<F16>, ap: &Autopilot) -> Result<Analysi
     let c = rtod * g.k_gamma_ps / vt0;
     let eq = [0.0, 0.0, 1.0, c * g.kp_alt_ps, c];
     let (kq, kiq) = (k * g.kp_q_s, k * g.ki_q);
-    let ctrl = StateSpace {
+    let ctrl = prune(StateSpace {
         a: rows(&[vec![0.0; 3], vec![-kiq * c, 0.0, 0.0], vec![0.0; 3]]),
         b: rows(&[
             vec![0.0, 0.0, 0.0, -g.ki_alt_ps2, 0.0],
@@ -171,7 +192,7 @@ pub fn analyze(f16: &F16, tp: &TrimPoint<F16>, ap: &Autopilot) -> Result<Analysi
                 .map(|j| kq * eq[j] + if j == 1 { k * g.k_alpha } else { 0.0 })
                 .collect(),
         ]),
-    };
+    });
     let longitudinal = eigenvalues(&close(&plant, &ctrl).a);
     let elevator = broken(&plant, &ctrl, 1);
     let throttle = broken(&plant, &ctrl, 0);
@@ -185,12 +206,12 @@ pub fn analyze(f16: &F16, tp: &TrimPoint<F16>, ap: &Autopilot) -> Result<Analysi
         &[(el, true)],
         rows(&[unit(n5, 1, rtod), unit(n5, 3, rtod)]),
     );
-    let cas_ctrl = StateSpace {
+    let cas_ctrl = prune(StateSpace {
         a: DMatrix::zeros(1, 1),
         b: rows(&[vec![0.0, kiq]]),
         c: rows(&[vec![1.0]]),
         d: rows(&[vec![k * g.k_alpha, kq]]),
-    };
+    });
     let cas = eigenvalues(&close(&cas_plant, &cas_ctrl).a);
 
     // Lateral. States β, φ, p, r, ψ (+ aileron, rudder actuators); y = [β, φ, p, r] in
