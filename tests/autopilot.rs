@@ -317,12 +317,21 @@ fn anti_windup_recovers_from_throttle_saturation() {
         pn > pw + 30.0,
         "windup must be measurably worse: {pn} vs {pw}"
     );
-    // With anti-windup the airspeed does not rise past its value at the switch.
-    let at_switch = with.vt[(t_switch / DT_SIM_S).round() as usize] - target;
-    assert!(
-        pw <= at_switch + 5.0,
-        "kept accelerating: {pw} vs {at_switch} ft/s"
+    // With anti-windup the throttle comes back below its trim value as soon as the error
+    // reverses (the airspeed still rises a little while the engine's power lag spools
+    // down); the wound-up integrator keeps it above for many seconds.
+    let back_below_trim = |r: &Run| {
+        let trim = r.u[0][ctrl::THROTTLE];
+        r.u.iter()
+            .zip(&r.t)
+            .find(|(u, t)| **t >= t_switch && u[ctrl::THROTTLE] <= trim)
+            .map_or(f64::INFINITY, |(_, t)| t - t_switch)
+    };
+    let (bw, bn) = (back_below_trim(&with), back_below_trim(&without));
+    println!(
+        "throttle back below trim {bw:.2} s after the switch with anti-windup, {bn:.2} s without"
     );
+    assert!(bw < 0.5 && bn > 3.0, "{bw} s, {bn} s");
     assert!(
         tw < tn && tw < 60.0,
         "settling with anti-windup {tw} s, without {tn} s"
