@@ -29,7 +29,8 @@
 //!
 //! Surface commands are clamped to the F-16 limits (elevator ±25°, aileron ±21.5°, rudder
 //! ±30°, throttle 0..1); the three integrators use back-calculation anti-windup against those
-//! limits (and against the climb-rate limit), switchable off for comparison.
+//! limits (and against the climb-rate limit; the altitude integrator is idle with the default
+//! `ki_alt_ps2 = 0`, see `docs/autopilot.md`), switchable off for comparison.
 //!
 //! **Gain scheduling.** With `schedule_qbar`, the surface-loop gains are multiplied by
 //! `qbar_ref_psf/q̄` (limited 0.4..2.5), so the loop gains through the control derivatives
