@@ -25,6 +25,8 @@ pub mod actuator;
 pub mod aircraft;
 pub mod airframe;
 pub mod atmosphere;
+pub mod autopilot;
+pub mod control;
 pub mod error;
 pub mod f16_model;
 pub mod flat_quaternion;
