@@ -59,7 +59,7 @@ impl Actuator {
         if !(tau_s.is_finite() && tau_s > 0.0) {
             return Err(bad("tau_s", tau_s, "must be finite and > 0"));
         }
-        if !(rate_limit_per_s > 0.0) || rate_limit_per_s.is_nan() {
+        if rate_limit_per_s.is_nan() || rate_limit_per_s <= 0.0 {
             return Err(bad("rate_limit_per_s", rate_limit_per_s, "must be > 0"));
         }
         if !(min.is_finite() && max.is_finite() && min < max) {

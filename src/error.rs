@@ -127,6 +127,14 @@ pub enum ModelError {
 #[derive(Debug, Error, Clone, PartialEq)]
 #[non_exhaustive]
 pub enum SimError {
+    /// Turbulence could not be advanced or restored, or the model takes no gusts.
+    #[error("at t = {t_s} s: turbulence: {message}")]
+    Turbulence {
+        /// Simulation time, s.
+        t_s: f64,
+        /// What went wrong.
+        message: String,
+    },
     /// The actuator list does not have one entry per control.
     #[error("actuators: expected one entry per control ({expected}), got {got}")]
     ActuatorCount {

@@ -14,10 +14,12 @@ use core::fmt;
 
 use crate::actuator::Actuator;
 use crate::aircraft::{Aircraft, Derivatives};
+use crate::airframe::Gust;
 use crate::error::{ModelError, SimError};
 use crate::integrators::{
     euler_step_at, rk2_step_at, rk45_integrate_at, rk4_step_at, AdaptiveError, Integrator,
 };
+use crate::turbulence::Dryden;
 use crate::vector::StateVector;
 
 /// Default ground elevation, ft (see the module documentation).
@@ -149,6 +151,8 @@ pub struct SimSnapshot<S, C> {
     pub rk45_h_s: f64,
     /// Events so far.
     pub events: Vec<Event>,
+    /// The turbulence generator's state words ([`Dryden::to_words`]), if turbulence is on.
+    pub turbulence_words: Option<Vec<u64>>,
 }
 
 /// Whether the flight goes on after a step.
@@ -168,6 +172,7 @@ pub struct Simulation<A: Aircraft> {
     controls: A::Controls,
     surfaces: A::Controls,
     actuators: Vec<Option<Actuator>>,
+    turbulence: Option<Dryden>,
     config: SimConfig,
     t0_s: f64,
     // Time is base_t_s + base_steps * last_dt_s: exact multiples of dt, never accumulated.
@@ -226,6 +231,7 @@ impl<A: Aircraft> Simulation<A> {
             controls,
             surfaces: controls,
             actuators: Vec::new(),
+            turbulence: None,
             config,
             t0_s,
             base_t_s: t0_s,
@@ -305,6 +311,35 @@ impl<A: Aircraft> Simulation<A> {
         Ok(self)
     }
 
+    /// The turbulence generator, if on.
+    pub fn turbulence(&self) -> Option<&Dryden> {
+        self.turbulence.as_ref()
+    }
+
+    /// Fly through Dryden turbulence (`None`: calm air). The generator is advanced once per
+    /// [`Simulation::step`] with the airspeed and altitude at the step's start, and its gust
+    /// is held over the step. Fails if the aircraft takes no gusts.
+    pub fn set_turbulence(&mut self, turbulence: Option<Dryden>) -> Result<(), SimError> {
+        let t_s = self.time_s();
+        let gust = turbulence.as_ref().map_or(Gust::ZERO, Dryden::gust);
+        let mut aircraft = self.aircraft.clone();
+        if turbulence.is_some() || aircraft.supports_gusts() {
+            aircraft.set_gust(gust).map_err(|e| SimError::Turbulence {
+                t_s,
+                message: e.to_string(),
+            })?;
+        }
+        self.aircraft = aircraft;
+        self.turbulence = turbulence;
+        Ok(())
+    }
+
+    /// [`Simulation::set_turbulence`], builder style.
+    pub fn with_turbulence(mut self, turbulence: Option<Dryden>) -> Result<Self, SimError> {
+        self.set_turbulence(turbulence)?;
+        Ok(self)
+    }
+
     /// The surfaces `tau_s` into a step from `start` under the held commands.
     #[inline]
     fn surfaces_after(&self, start: &A::Controls, tau_s: f64) -> A::Controls {
@@ -364,6 +399,7 @@ impl<A: Aircraft> Simulation<A> {
             end: self.end.clone(),
             rk45_h_s: self.rk45_h_s,
             events: self.events.clone(),
+            turbulence_words: self.turbulence.as_ref().map(Dryden::to_words),
         }
     }
 
@@ -421,12 +457,42 @@ impl<A: Aircraft> Simulation<A> {
                 }
             }
         }
-        self.aircraft
+        let turb_err = |message: String| SimError::Turbulence {
+            t_s: snap.base_t_s,
+            message,
+        };
+        let (turbulence, aircraft) = match (&self.turbulence, &snap.turbulence_words) {
+            (None, None) => (None, self.aircraft.clone()),
+            (Some(t), Some(words)) => {
+                let mut t = *t;
+                t.restore_words(words)
+                    .map_err(|e| turb_err(e.to_string()))?;
+                let mut a = self.aircraft.clone();
+                a.set_gust(t.gust()).map_err(|e| turb_err(e.to_string()))?;
+                (Some(t), a)
+            }
+            (Some(_), None) => {
+                return Err(turb_err(
+                    "the snapshot has no turbulence state but this simulation flies in \
+                     turbulence"
+                        .into(),
+                ))
+            }
+            (None, Some(_)) => {
+                return Err(turb_err(
+                    "the snapshot has a turbulence state but this simulation flies in calm air"
+                        .into(),
+                ))
+            }
+        };
+        aircraft
             .derivatives(&snap.state, &surfaces)
             .map_err(|source| SimError::Model {
                 t_s: snap.base_t_s,
                 source,
             })?;
+        self.aircraft = aircraft;
+        self.turbulence = turbulence;
         self.state = snap.state;
         self.controls = snap.controls;
         self.surfaces = surfaces;
@@ -489,7 +555,29 @@ impl<A: Aircraft> Simulation<A> {
             });
         }
         let t_s = self.time_s();
-        let ac = &self.aircraft;
+        // Turbulence: advance the generator over this step and hold its gust (committed with
+        // the step, so a failed step leaves the generator as it was).
+        let mut turbulence = self.turbulence;
+        let gusty;
+        let ac = match &mut turbulence {
+            None => &self.aircraft,
+            Some(t) => {
+                let vt = self.aircraft.airspeed_fps(&self.state);
+                let alt = self.aircraft.altitude_ft(&self.state);
+                let turb_err = |e: crate::turbulence::TurbulenceError| SimError::Turbulence {
+                    t_s,
+                    message: e.to_string(),
+                };
+                let gust = t.step(dt_s, vt, alt).map_err(turb_err)?;
+                let mut a = self.aircraft.clone();
+                a.set_gust(gust).map_err(|e| SimError::Turbulence {
+                    t_s,
+                    message: e.to_string(),
+                })?;
+                gusty = a;
+                &gusty
+            }
+        };
         let start = self.surfaces;
         let direct = self.actuators.is_empty();
         // The right-hand side at offset τ into the step: the surfaces move exactly (closed
@@ -526,7 +614,6 @@ impl<A: Aircraft> Simulation<A> {
                     .max(1.0) as u64;
                 let h = dt_s / n as f64;
                 let mut x = self.state;
-                let f = f;
                 for k in 0..n {
                     let t_sub = k as f64 * h;
                     let g = |tau: f64, x: &A::State| f(t_sub + tau, x);
@@ -554,6 +641,10 @@ impl<A: Aircraft> Simulation<A> {
             });
         }
         // Commit.
+        if let Some(t) = turbulence {
+            self.aircraft = ac.clone();
+            self.turbulence = Some(t);
+        }
         self.state = new_state;
         if !direct {
             self.surfaces = self.surfaces_after(&start, dt_s);

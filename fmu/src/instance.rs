@@ -908,6 +908,7 @@ impl<A: FmuAircraft> Slave for Instance<A> {
             end: s.end.clone(),
             rk45_h_s: s.rk45_h_s,
             events: s.events.clone(),
+            turbulence_words: None,
         };
         sim.restore(&snap).map_err(|e| bad(e.to_string()))?;
         self.store = s.store.clone();
