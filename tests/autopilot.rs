@@ -37,21 +37,6 @@ const CONDITIONS: [Cond; 3] = [
 const DT_SIM_S: f64 = 0.01;
 const AP_EVERY: usize = 2; // autopilot at 50 Hz
 
-// ---- Actuators: delete when `Simulation` models them (first-order lag τ = 1/20.2 s with
-// rate limits elevator 60°/s, aileron 80°/s, rudder 120°/s; throttle goes straight to the
-// engine, whose power lag is in the model).
-const RATE_LIMITS_DPS: [f64; 4] = [f64::INFINITY, 60.0, 80.0, 120.0];
-fn actuate(cmd: &[f64; 4], pos: &[f64; 4], dt_s: f64) -> [f64; 4] {
-    let mut out = *cmd;
-    let k = 1.0 - (-20.2 * dt_s).exp();
-    for i in 1..4 {
-        let step =
-            (k * (cmd[i] - pos[i])).clamp(-RATE_LIMITS_DPS[i] * dt_s, RATE_LIMITS_DPS[i] * dt_s);
-        out[i] = pos[i] + step;
-    }
-    out
-}
-// ---- end of actuators
 
 /// Commands after the step at t = 0 (relative to the trim: Δalt ft, heading deg, ΔVT ft/s).
 #[derive(Debug, Clone, Copy)]
@@ -94,7 +79,12 @@ fn fly_with(
     let (f16, tp) = trimmed(c, cmd_at(0.0).psi0_deg);
     let mut ap = Autopilot::for_trim(&tp, DT_SIM_S * AP_EVERY as f64).unwrap();
     tweak(&mut ap);
-    let mut sim = Simulation::new(f16, tp.state, tp.controls, 0.0, SimConfig::default()).unwrap();
+    // The book's servos (20.2/(s + 20.2) with position and rate limits) between the
+    // autopilot's commands and the surfaces.
+    let mut sim = Simulation::new(f16, tp.state, tp.controls, 0.0, SimConfig::default())
+        .unwrap()
+        .with_actuators(acsim::actuator::f16_actuators())
+        .unwrap();
     let mut s = AutopilotState::default();
     let mut u_cmd = tp.controls;
     let mut run = Run::default();
@@ -120,12 +110,11 @@ fn fly_with(
         run.psi_deg.push(x[5].to_degrees());
         run.vt.push(x[0]);
         run.q_dps.push(x[7].to_degrees());
-        run.u.push(*sim.controls());
+        run.u.push(*sim.surfaces());
         if k == n {
             break;
         }
-        let u = actuate(&u_cmd, sim.controls(), DT_SIM_S);
-        sim.set_controls(u).unwrap();
+        sim.set_controls(u_cmd).unwrap();
         sim.step(DT_SIM_S).unwrap();
     }
     run
