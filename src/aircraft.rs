@@ -120,9 +120,10 @@ pub trait Aircraft: Clone + Send + Sync + core::fmt::Debug {
     fn airspeed_fps(&self, x: &Self::State) -> f64 {
         x.as_slice()[0]
     }
-    /// Whether [`Aircraft::set_gust`] is supported.
-    fn supports_gusts(&self) -> bool {
-        false
+    /// The wing span that scales rotational gusts, ft, when the model takes gusts
+    /// ([`Aircraft::set_gust`]); `None` when it does not.
+    fn gust_span_ft(&self) -> Option<f64> {
+        None
     }
     /// Set the turbulent gust the aerodynamics see (body axes). The default rejects it.
     fn set_gust(&mut self, gust: crate::airframe::Gust) -> Result<(), crate::error::DataError> {

@@ -168,8 +168,8 @@ impl<A: Airframe> Aircraft for FlatQuaternion<A> {
     fn altitude_index(&self) -> Option<usize> {
         Some(idx::ALT)
     }
-    fn supports_gusts(&self) -> bool {
-        self.airframe.supports_gusts()
+    fn gust_span_ft(&self) -> Option<f64> {
+        self.airframe.gust_span_ft()
     }
     fn set_gust(&mut self, gust: Gust) -> Result<(), DataError> {
         self.airframe.set_gust(gust)

@@ -23,7 +23,10 @@
 //! ([`log_trajectory`]), a live flight in batches ([`LiveRecorder`]); there is no per-sample
 //! log call and no per-sample flush. The pose is found from variable *names*, not from the
 //! aircraft type: `north_ft` (or `range_ft`), `east_ft`, `alt_ft`, `phi_rad`, `theta_rad`,
-//! `psi_rad`; a missing one counts as zero, so the longitudinal transport flies along north.
+//! `psi_rad`, among the states and then the outputs (the quaternion and round-Earth models
+//! give Euler angles as outputs); a missing one counts as zero, so the longitudinal
+//! transport flies along north. A round-Earth flight (outputs `lat_deg`, `lon_deg`) is drawn
+//! in a local north/east frame at its first sample.
 //!
 //! An `.rrd` file is complete (has its footer, passes `rerun rrd verify`) only once its stream
 //! is finalized: [`save_trajectory`] and [`LiveRecorder::finish`] do that; a stream from
@@ -224,20 +227,50 @@ struct Plot {
     scale: f64,
 }
 
-/// Indices (into the state vector) of the pose variables that exist.
+/// Where a pose variable lives: a state or an output (quaternion and round-Earth models
+/// give Euler angles, height and latitude/longitude as outputs).
+#[derive(Debug, Clone, Copy, PartialEq)]
+enum Src {
+    State(usize),
+    Output(usize),
+}
+
+impl Src {
+    fn get(self, x: &[f64], y: &[f64]) -> f64 {
+        match self {
+            Src::State(i) => x[i],
+            Src::Output(i) => y[i],
+        }
+    }
+}
+
+/// Feet per degree of latitude/longitude on a sphere of the WGS-84 equatorial radius: the
+/// local picture of a round-Earth flight (positions relative to its first sample).
+const FT_PER_DEG: f64 = crate::geodesy::EQUATORIAL_RADIUS_FT * core::f64::consts::PI / 180.0;
+
+/// The pose variables that exist, found by name among the states, then the outputs.
 #[derive(Debug, Clone, Copy, Default)]
 struct PoseIndex {
-    north: Option<usize>,
-    east: Option<usize>,
-    alt: Option<usize>,
-    phi: Option<usize>,
-    theta: Option<usize>,
-    psi: Option<usize>,
+    north: Option<Src>,
+    east: Option<Src>,
+    alt: Option<Src>,
+    phi: Option<Src>,
+    theta: Option<Src>,
+    psi: Option<Src>,
+    /// Round Earth: latitude and longitude (deg), drawn relative to `origin_deg`.
+    lat_lon: Option<(Src, Src)>,
+    origin_deg: (f64, f64),
 }
 
 impl PoseIndex {
-    fn from_states(states: &[VarInfo]) -> Option<PoseIndex> {
-        let find = |name: &str| states.iter().position(|v| v.name == name);
+    fn from_layout(states: &[VarInfo], outputs: &[VarInfo]) -> Option<PoseIndex> {
+        let find = |name: &str| {
+            states
+                .iter()
+                .position(|v| v.name == name)
+                .map(Src::State)
+                .or_else(|| outputs.iter().position(|v| v.name == name).map(Src::Output))
+        };
         let p = PoseIndex {
             north: find("north_ft").or_else(|| find("range_ft")),
             east: find("east_ft"),
@@ -245,6 +278,8 @@ impl PoseIndex {
             phi: find("phi_rad"),
             theta: find("theta_rad"),
             psi: find("psi_rad"),
+            lat_lon: find("lat_deg").zip(find("lon_deg")),
+            origin_deg: (0.0, 0.0),
         };
         let any = [p.north, p.east, p.alt, p.phi, p.theta, p.psi]
             .iter()
@@ -252,18 +287,36 @@ impl PoseIndex {
         any.then_some(p)
     }
 
+    /// The same index with the round-Earth origin at sample `(x, y)`.
+    fn anchored(mut self, x: &[f64], y: &[f64]) -> PoseIndex {
+        if let Some((lat, lon)) = self.lat_lon {
+            self.origin_deg = (lat.get(x, y), lon.get(x, y));
+        }
+        self
+    }
+
     /// Position in metres, NED (down = −altitude).
-    fn position_m(&self, x: &[f64]) -> [f32; 3] {
-        let get = |i: Option<usize>| i.map_or(0.0, |i| x[i]);
+    fn position_m(&self, x: &[f64], y: &[f64]) -> [f32; 3] {
+        let get = |s: Option<Src>| s.map_or(0.0, |s| s.get(x, y));
+        let (north, east) = match (self.north, self.lat_lon) {
+            (None, Some((lat, lon))) => {
+                let (lat0, lon0) = self.origin_deg;
+                (
+                    (lat.get(x, y) - lat0) * FT_PER_DEG,
+                    (lon.get(x, y) - lon0) * FT_PER_DEG * lat0.to_radians().cos(),
+                )
+            }
+            _ => (get(self.north), get(self.east)),
+        };
         [
-            (get(self.north) * M_PER_FT) as f32,
-            (get(self.east) * M_PER_FT) as f32,
+            (north * M_PER_FT) as f32,
+            (east * M_PER_FT) as f32,
             (-get(self.alt) * M_PER_FT) as f32,
         ]
     }
 
-    fn quaternion(&self, x: &[f64]) -> [f32; 4] {
-        let get = |i: Option<usize>| i.map_or(0.0, |i| x[i]);
+    fn quaternion(&self, x: &[f64], y: &[f64]) -> [f32; 4] {
+        let get = |s: Option<Src>| s.map_or(0.0, |s| s.get(x, y));
         attitude_quaternion(get(self.phi), get(self.theta), get(self.psi)).map(|c| c as f32)
     }
 }
@@ -301,7 +354,7 @@ impl Layout {
             n_controls: controls.len(),
             n_outputs: outputs.len(),
             plots,
-            pose: PoseIndex::from_states(states),
+            pose: PoseIndex::from_layout(states, outputs),
         }
     }
 
@@ -360,9 +413,15 @@ impl Layout {
             rec.send_columns(plot.path.as_str(), [time.clone()], columns)?;
         }
         if let Some(pose) = &self.pose {
-            let rows = (0..n).map(|k| &states[k * self.n_states..(k + 1) * self.n_states]);
-            let translations: Vec<[f32; 3]> = rows.clone().map(|x| pose.position_m(x)).collect();
-            let quaternions = rows.map(|x| Quaternion::from_xyzw(pose.quaternion(x)));
+            let rows = (0..n).map(|k| {
+                (
+                    &states[k * self.n_states..(k + 1) * self.n_states],
+                    &outputs[k * self.n_outputs..(k + 1) * self.n_outputs],
+                )
+            });
+            let translations: Vec<[f32; 3]> =
+                rows.clone().map(|(x, y)| pose.position_m(x, y)).collect();
+            let quaternions = rows.map(|(x, y)| Quaternion::from_xyzw(pose.quaternion(x, y)));
             let columns = Transform3D::update_fields()
                 .with_many_translation(translations)
                 .with_many_quaternion(quaternions)
@@ -668,9 +727,14 @@ pub fn log_trajectory_with(
     traj: &Trajectory,
     opts: &RecordOptions,
 ) -> Result<(), RecordingError> {
-    let layout = Layout::new(traj.state_info, traj.control_info, traj.output_info);
+    let mut layout = Layout::new(traj.state_info, traj.control_info, traj.output_info);
     let n = traj.len();
     layout.check_rows(n, &traj.states, &traj.controls, &traj.outputs)?;
+    if n > 0 {
+        layout.pose = layout
+            .pose
+            .map(|p| p.anchored(traj.state(0), traj.output(0)));
+    }
     check_times(&traj.t_s, 0)?;
     if let Some(i) = traj.events.iter().position(|e| !e.t_s.is_finite()) {
         return Err(RecordingError::NonFiniteTime {
@@ -683,7 +747,7 @@ pub fn log_trajectory_with(
     if let Some(pose) = &layout.pose {
         let mut trail = Trail::new(opts.max_trail_points);
         for k in 0..n {
-            trail.push(pose.position_m(traj.state(k)));
+            trail.push(pose.position_m(traj.state(k), traj.output(k)));
         }
         send_trail(rec, &trail, None)?;
     }
@@ -858,8 +922,11 @@ impl LiveRecorder {
         self.states.extend_from_slice(state);
         self.controls.extend_from_slice(controls);
         self.outputs.extend_from_slice(outputs);
+        if self.samples == 0 {
+            self.layout.pose = self.layout.pose.map(|p| p.anchored(state, outputs));
+        }
         if let Some(pose) = &self.layout.pose {
-            self.trail.push(pose.position_m(state));
+            self.trail.push(pose.position_m(state, outputs));
         }
         self.samples += 1;
         if self.t_s.len() >= self.batch_size {

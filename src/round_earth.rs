@@ -437,8 +437,8 @@ impl<A: Airframe> Aircraft for RoundEarth<A> {
             (k.v_air[0] * k.v_air[0] + k.v_air[1] * k.v_air[1] + k.v_air[2] * k.v_air[2]).sqrt()
         })
     }
-    fn supports_gusts(&self) -> bool {
-        self.airframe.supports_gusts()
+    fn gust_span_ft(&self) -> Option<f64> {
+        self.airframe.gust_span_ft()
     }
     fn set_gust(&mut self, gust: Gust) -> Result<(), DataError> {
         self.airframe.set_gust(gust)

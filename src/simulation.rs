@@ -323,7 +323,7 @@ impl<A: Aircraft> Simulation<A> {
         let t_s = self.time_s();
         let gust = turbulence.as_ref().map_or(Gust::ZERO, Dryden::gust);
         let mut aircraft = self.aircraft.clone();
-        if turbulence.is_some() || aircraft.supports_gusts() {
+        if turbulence.is_some() || aircraft.gust_span_ft().is_some() {
             aircraft.set_gust(gust).map_err(|e| SimError::Turbulence {
                 t_s,
                 message: e.to_string(),

@@ -28,6 +28,11 @@ pub struct Trajectory {
     pub controls: Vec<f64>,
     /// Outputs at each sample, `len() × output_info.len()`.
     pub outputs: Vec<f64>,
+    /// Surface-position columns (`surface_<control>`), present when the simulation flies
+    /// with actuators: what the aircraft saw, while `controls` holds the commands.
+    pub surface_names: Vec<&'static str>,
+    /// Surface positions, `len() × surface_names.len()`.
+    pub surfaces: Vec<f64>,
     /// Events of the flight.
     pub events: Vec<Event>,
 }
@@ -44,6 +49,8 @@ impl Trajectory {
             states: Vec::new(),
             controls: Vec::new(),
             outputs: Vec::new(),
+            surface_names: Vec::new(),
+            surfaces: Vec::new(),
             events: Vec::new(),
         }
     }
@@ -66,6 +73,16 @@ impl Trajectory {
         self.states.extend_from_slice(sim.state().as_slice());
         self.controls.extend_from_slice(sim.controls().as_slice());
         self.outputs.extend_from_slice(d.outputs.as_slice());
+        if !sim.actuators().is_empty() {
+            if self.surface_names.is_empty() {
+                self.surface_names = self
+                    .control_info
+                    .iter()
+                    .map(|v| surface_name(v.name))
+                    .collect();
+            }
+            self.surfaces.extend_from_slice(sim.surfaces().as_slice());
+        }
         let seen = self.events.len();
         self.events
             .extend_from_slice(&sim.events()[seen.min(sim.events().len())..]);
@@ -90,12 +107,20 @@ impl Trajectory {
         &self.outputs[k * n..(k + 1) * n]
     }
 
-    /// All column names in CSV order: `t_s`, states, controls, outputs.
+    /// Surface positions of sample `k` (empty without actuators).
+    pub fn surface(&self, k: usize) -> &[f64] {
+        let n = self.surface_names.len();
+        &self.surfaces[k * n..(k + 1) * n]
+    }
+
+    /// All column names in CSV order: `t_s`, states, controls, outputs, then the surface
+    /// positions when flown with actuators.
     pub fn column_names(&self) -> Vec<&'static str> {
         std::iter::once("t_s")
             .chain(self.state_info.iter().map(|v| v.name))
             .chain(self.control_info.iter().map(|v| v.name))
             .chain(self.output_info.iter().map(|v| v.name))
+            .chain(self.surface_names.iter().copied())
             .collect()
     }
 
@@ -113,6 +138,11 @@ impl Trajectory {
         pick(self.state_info, &self.states)
             .or_else(|| pick(self.control_info, &self.controls))
             .or_else(|| pick(self.output_info, &self.outputs))
+            .or_else(|| {
+                let i = self.surface_names.iter().position(|n| *n == name)?;
+                let n = self.surface_names.len();
+                Some((0..self.len()).map(|k| self.surfaces[k * n + i]).collect())
+            })
     }
 
     /// Write as CSV: a header of [`Trajectory::column_names`], one row per sample, values in
@@ -128,6 +158,7 @@ impl Trajectory {
                 .iter()
                 .chain(self.control(k))
                 .chain(self.output(k))
+                .chain(self.surface(k))
             {
                 line.push(',');
                 line.push_str(&v.to_string());
@@ -136,4 +167,18 @@ impl Trajectory {
         }
         Ok(())
     }
+}
+
+/// `surface_<control>`, interned: column names are `&'static str` like the variable tables'.
+fn surface_name(control: &'static str) -> &'static str {
+    use std::collections::HashMap;
+    use std::sync::{Mutex, OnceLock};
+    static NAMES: OnceLock<Mutex<HashMap<&'static str, &'static str>>> = OnceLock::new();
+    let mut names = NAMES
+        .get_or_init(|| Mutex::new(HashMap::new()))
+        .lock()
+        .unwrap_or_else(|e| e.into_inner());
+    names
+        .entry(control)
+        .or_insert_with(|| Box::leak(format!("surface_{control}").into_boxed_str()))
 }

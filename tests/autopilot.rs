@@ -37,7 +37,6 @@ const CONDITIONS: [Cond; 3] = [
 const DT_SIM_S: f64 = 0.01;
 const AP_EVERY: usize = 2; // autopilot at 50 Hz
 
-
 /// Commands after the step at t = 0 (relative to the trim: Δalt ft, heading deg, ΔVT ft/s).
 #[derive(Debug, Clone, Copy)]
 struct Cmd {

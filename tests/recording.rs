@@ -303,6 +303,7 @@ fn memory_recording_has_the_expected_entities_components_and_rows() {
         "aileron_deg",
         "rudder_deg",
         "an_g",
+        "an_pilot_g",
         "alat_g",
         "mach",
         "qbar_psf",
@@ -673,4 +674,40 @@ fn live_recorder_streams_to_a_grpc_server() {
             .expect("push");
     }
     live.finish().expect("the server takes the whole flight");
+}
+
+#[test]
+fn a_round_earth_flight_is_drawn_from_its_outputs() {
+    // Pose from the outputs: latitude/longitude relative to the first sample, height and
+    // Euler angles.
+    use acsim::round_earth::RoundEarth;
+    use acsim::{trim, TrimOptions, TrimTarget};
+    let f16 = F16::new().with_xcg(0.3).unwrap();
+    let tp = trim(
+        &f16,
+        &TrimTarget::level(600.0, 10000.0),
+        &TrimOptions::default(),
+    )
+    .unwrap();
+    let re = RoundEarth::new(f16);
+    let x = re.state_from_flat(&tp.state, 30.0, 20.0, 0.0).unwrap();
+    let mut sim = Simulation::new(re, x, tp.controls, 0.0, SimConfig::default()).unwrap();
+    let mut traj = Trajectory::new(sim.aircraft());
+    sim.run(10.0, 0.1, |_, s| *s.controls(), |s| traj.record(s).unwrap())
+        .unwrap();
+    let (rec, storage) = recording::memory(APP).expect("memory stream");
+    recording::log_trajectory(&rec, &traj).expect("log");
+    let d = decode(storage.take());
+    let trans = d.rows(
+        AIRCRAFT_ENTITY,
+        Transform3D::descriptor_translation().component,
+        |c, id| c.iter_slices::<[f32; 3]>(id).map(|s| s.to_vec()).collect(),
+    );
+    assert_eq!(trans.len(), traj.len());
+    // 10 s north at 600 ft/s: ≈ 6000 ft = 1829 m north, nothing east, 10 000 ft up.
+    let last = trans.last().unwrap().1[0];
+    assert_eq!(trans[0].1[0][..2], [0.0, 0.0]);
+    assert!((f64::from(last[0]) - 1829.0).abs() < 15.0, "{last:?}");
+    assert!(last[1].abs() < 1.0, "{last:?}");
+    assert!((f64::from(last[2]) + 3048.0).abs() < 3.0, "{last:?}");
 }

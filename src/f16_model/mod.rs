@@ -349,8 +349,8 @@ impl Aircraft for F16 {
         &crate::linearize::F16_PARTITIONS
     }
 
-    fn supports_gusts(&self) -> bool {
-        true
+    fn gust_span_ft(&self) -> Option<f64> {
+        Some(self.data.constants.span_ft)
     }
     fn set_gust(&mut self, gust: Gust) -> Result<(), DataError> {
         self.gust = gust.checked()?;

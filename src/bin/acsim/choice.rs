@@ -56,6 +56,10 @@ pub struct AircraftArgs {
     /// Configuration (transport).
     #[arg(long, value_enum, default_value = "clean")]
     pub config: ConfigArg,
+    /// Steady wind `north,east,down`, ft/s: the velocity of the air mass (airspeed, α and β
+    /// stay air-relative; the ground track drifts with it).
+    #[arg(long, value_name = "N,E,D", allow_hyphen_values = true)]
+    pub wind_ned_fps: Option<String>,
 }
 
 /// A generic command body, called with the concrete aircraft type.
@@ -89,6 +93,7 @@ impl AircraftArgs {
     /// Build the aircraft the options describe.
     pub fn build(&self) -> Result<AnyAircraft, CliError> {
         let xcg_err = |e: acsim::DataError| CliError::usage("--xcg", e.to_string());
+        let wind_err = |e: acsim::DataError| CliError::usage("--wind-ned-fps", e.to_string());
         match self.aircraft {
             AircraftKind::F16 => {
                 let data = match &self.aircraft_file {
@@ -108,6 +113,9 @@ impl AircraftArgs {
                 if let Some(x) = self.xcg {
                     a = a.with_xcg(x).map_err(xcg_err)?;
                 }
+                if let Some(w) = self.wind()? {
+                    a = a.with_wind_ned_fps(w).map_err(wind_err)?;
+                }
                 Ok(AnyAircraft::F16(Box::new(a)))
             }
             AircraftKind::Transport => {
@@ -124,9 +132,38 @@ impl AircraftArgs {
                 if let Some(x) = self.xcg {
                     a = a.with_xcg(x).map_err(xcg_err)?;
                 }
+                if let Some(w) = self.wind()? {
+                    a = a.with_wind_ned_fps(w).map_err(wind_err)?;
+                }
                 Ok(AnyAircraft::Transport(a))
             }
         }
+    }
+}
+
+impl AircraftArgs {
+    fn wind(&self) -> Result<Option<[f64; 3]>, CliError> {
+        const WIND: [acsim::VarInfo; 3] = [
+            acsim::VarInfo {
+                name: "wind_north_fps",
+                unit: "ft/s",
+                description: "",
+            },
+            acsim::VarInfo {
+                name: "wind_east_fps",
+                unit: "ft/s",
+                description: "",
+            },
+            acsim::VarInfo {
+                name: "wind_down_fps",
+                unit: "ft/s",
+                description: "",
+            },
+        ];
+        self.wind_ned_fps
+            .as_deref()
+            .map(|w| parse_vector("--wind-ned-fps", w, &WIND))
+            .transpose()
     }
 }
 

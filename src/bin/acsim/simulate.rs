@@ -4,8 +4,13 @@
 use std::path::PathBuf;
 use std::time::{Duration, Instant};
 
+use acsim::flat_quaternion::FlatQuaternion;
+use acsim::round_earth::RoundEarth;
 use acsim::schedule::ControlSchedule;
-use acsim::{Aircraft, EnvelopePolicy, Integrator, SimConfig, Simulation, StateVector, Trajectory};
+use acsim::turbulence::{Dryden, Severity};
+use acsim::{
+    Aircraft, EnvelopePolicy, Integrator, SimConfig, Simulation, StateVector, Trajectory, F16,
+};
 use clap::{Args, ValueEnum};
 
 use crate::choice::{parse_vector, AircraftArgs, WithAircraft};
@@ -32,6 +37,37 @@ pub enum EnvelopeArg {
     Report,
     /// Report and end the flight.
     Stop,
+}
+
+/// Equations of motion.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum EarthArg {
+    /// The book's flat, non-rotating Earth.
+    Flat,
+    /// The round, rotating WGS-84 Earth with J2 gravity (F-16; quaternion attitude).
+    Round,
+}
+
+/// Attitude representation on the flat Earth.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum AttitudeArg {
+    /// The book's Euler angles (singular at θ = ±90°).
+    Euler,
+    /// A quaternion (all attitudes; Euler angles become outputs). F-16 only.
+    Quaternion,
+}
+
+/// Turbulence severity (MIL-F-8785C Dryden).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum TurbulenceArg {
+    /// Calm air.
+    None,
+    /// Light (W20 = 15 kt; 1e-2 exceedance aloft).
+    Light,
+    /// Moderate (W20 = 30 kt; 1e-3).
+    Moderate,
+    /// Severe (W20 = 45 kt; 1e-5).
+    Severe,
 }
 
 /// Fly a time simulation and write the trajectory.
@@ -87,9 +123,71 @@ pub struct SimulateArgs {
     /// Stream the flight to a running rerun viewer (default URL: the viewer's own default).
     #[arg(long, value_name = "URL", num_args = 0..=1, default_missing_value = "")]
     pub connect: Option<String>,
+    /// Equations of motion: the book's flat Earth or the round, rotating Earth. With
+    /// `round`, --state is still given in the 13-state flat form and placed at
+    /// --lat-deg/--lon-deg.
+    #[arg(long, value_enum, default_value = "flat")]
+    pub earth: EarthArg,
+    /// Attitude representation on the flat Earth.
+    #[arg(long, value_enum, default_value = "euler")]
+    pub attitude: AttitudeArg,
+    /// Geodetic latitude of the start, deg (round Earth).
+    #[arg(long, default_value_t = 45.0, allow_hyphen_values = true)]
+    pub lat_deg: f64,
+    /// Longitude of the start, deg (round Earth).
+    #[arg(long, default_value_t = 0.0, allow_hyphen_values = true)]
+    pub lon_deg: f64,
+    /// Fly through the book's F-16 surface actuators (first-order lag 1/20.2 s; elevator
+    /// ±25° 60°/s, aileron ±21.5° 80°/s, rudder ±30° 120°/s). The controls become commands;
+    /// the CSV gains `surface_*` columns.
+    #[arg(long)]
+    pub actuators: bool,
+    /// Dryden turbulence (MIL-F-8785C).
+    #[arg(long, value_enum, default_value = "none")]
+    pub turbulence: TurbulenceArg,
+    /// Seed of the turbulence (same seed, same gusts).
+    #[arg(long, default_value_t = 1)]
+    pub seed: u64,
     /// No progress line.
     #[arg(long)]
     pub quiet: bool,
+}
+
+/// `simulate` with a flat-Earth quaternion or round-Earth F-16: trim (or take --state) in
+/// the book's flat form, convert, fly.
+pub fn run_variant(args: &SimulateArgs) -> Result<String, CliError> {
+    let f16 = match args.aircraft.build()? {
+        crate::choice::AnyAircraft::F16(f) => *f,
+        crate::choice::AnyAircraft::Transport(_) => {
+            let flag = if args.earth == EarthArg::Round {
+                "--earth"
+            } else {
+                "--attitude"
+            };
+            return Err(CliError::usage(
+                flag,
+                "the transport has longitudinal equations only; use --aircraft f16",
+            ));
+        }
+    };
+    let (x0, u0, start) = args.initial(&f16)?;
+    match args.earth {
+        EarthArg::Round => {
+            let round = RoundEarth::new(f16);
+            let x = round
+                .state_from_flat(&x0, args.lat_deg, args.lon_deg, 0.0)
+                .map_err(|e| CliError::usage("--lat-deg/--lon-deg", e.to_string()))?;
+            let start = format!(
+                "{start}, placed at {} deg N, {} deg E on the round Earth",
+                args.lat_deg, args.lon_deg
+            );
+            args.fly(round, x, u0, start)
+        }
+        EarthArg::Flat => {
+            let x = FlatQuaternion::<F16>::from_euler_state(&x0);
+            args.fly(FlatQuaternion::new(f16), x, u0, start)
+        }
+    }
 }
 
 fn positive(arg: &str, v: f64) -> Result<f64, CliError> {
@@ -107,6 +205,14 @@ impl WithAircraft for &SimulateArgs {
     type Output = String;
 
     fn run<A: acsim::Trim>(self, a: A) -> Result<String, CliError> {
+        let (x0, u0, start) = self.initial(&a)?;
+        self.fly(a, x0, u0, start)
+    }
+}
+
+impl SimulateArgs {
+    /// The initial state and controls: --state/--controls, or a trim.
+    fn initial<A: acsim::Trim>(&self, a: &A) -> Result<(A::State, A::Controls, String), CliError> {
         let (x0, mut u0, mut start) = match &self.state {
             Some(s) => (
                 parse_vector("--state", s, a.state_info())?,
@@ -114,7 +220,7 @@ impl WithAircraft for &SimulateArgs {
                 String::from("given state"),
             ),
             None => {
-                let p = self.condition.trim(&a)?;
+                let p = self.condition.trim(a)?;
                 let what = format!(
                     "{} trim at {} ft/s, {} ft (residual {:.1e})",
                     p.target.kind.name(),
@@ -135,6 +241,17 @@ impl WithAircraft for &SimulateArgs {
         if self.state.is_none() && self.controls.is_some() {
             start += " with the given controls";
         }
+        Ok((x0, u0, start))
+    }
+
+    /// Fly `a` from `(x0, u0)` and report.
+    fn fly<A: Aircraft>(
+        &self,
+        a: A,
+        x0: A::State,
+        u0: A::Controls,
+        start: String,
+    ) -> Result<String, CliError> {
         let dt = positive("--dt-s", self.dt_s)?;
         let duration = positive("--duration-s", self.duration_s)?;
         let max_step = positive("--max-step-s", self.max_step_s.unwrap_or(dt))?;
@@ -177,6 +294,33 @@ impl WithAircraft for &SimulateArgs {
         };
         let mut sim = Simulation::new(a.clone(), x0, u0, 0.0, config)
             .map_err(|e| CliError::usage("--state/--controls", e.to_string()))?;
+        if self.actuators {
+            if a.name() != "f16" {
+                return Err(CliError::usage(
+                    "--actuators",
+                    "the book's actuator data are for the F-16",
+                ));
+            }
+            sim.set_actuators(acsim::actuator::f16_actuators())
+                .map_err(|e| CliError::usage("--actuators", e.to_string()))?;
+        }
+        if self.turbulence != TurbulenceArg::None {
+            let severity = match self.turbulence {
+                TurbulenceArg::Light => Severity::Light,
+                TurbulenceArg::Moderate => Severity::Moderate,
+                _ => Severity::Severe,
+            };
+            let span = a.gust_span_ft().ok_or_else(|| {
+                CliError::usage(
+                    "--turbulence",
+                    format!("the {} model does not take gusts", a.name()),
+                )
+            })?;
+            let d = Dryden::new(severity, span, self.seed)
+                .map_err(|e| CliError::usage("--turbulence", e.to_string()))?;
+            sim.set_turbulence(Some(d))
+                .map_err(|e| CliError::usage("--turbulence", e.to_string()))?;
+        }
         let mut traj = Trajectory::new(&a);
         let started = Instant::now();
         let mut last_report = started;
