@@ -2,9 +2,12 @@
 //!
 //! A pure-Rust core: the nonlinear F-16 with its lookup-table aerodynamics, engine and
 //! atmosphere ([`f16_model`]), the book's transport aircraft ([`transport`]), flat-Earth
-//! equations of motion ([`rigid_body`]), integrators ([`integrators`]) and a time
-//! [`simulation::Simulation`]. Every face (CLI, FMU, Python) calls the same
-//! [`Aircraft::derivatives`].
+//! equations of motion ([`rigid_body`], with quaternion attitude in [`flat_quaternion`]), the
+//! round, rotating Earth ([`round_earth`], [`geodesy`], [`gravity`]), wind and Dryden
+//! turbulence ([`turbulence`]), actuators ([`actuator`]) and sensors ([`sensors`]),
+//! integrators ([`integrators`]), a time [`simulation::Simulation`], trim, linearization,
+//! and classical control ([`control`], [`autopilot`]). Every face (CLI, FMU, Python) calls
+//! the same [`Aircraft::derivatives`].
 //!
 //! Units are the book's: ft, slug, lbf, s, rad (state angles), deg (control surfaces).
 //! Every dimensional name carries its unit (`vt_fps`, `alpha_rad`, `elevator_deg`).
