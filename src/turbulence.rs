@@ -46,8 +46,12 @@
 //! `ε_k` independent standard normals. The samples then have exactly the autocovariance of the
 //! continuous process at lags `k dt`, so the sampled spectrum is the continuous PSD folded at
 //! Nyquist (no Euler or Tustin warping, any `dt` stable). `V` and `h` may change every step:
-//! σ and L are recomputed from the current values, and the discrete matrices are recomputed
-//! whenever `dt`, `V` or an L changes (a state keeps its value across the change).
+//! σ and L are recomputed from the current values. The discrete matrices (two 6×6 matrix
+//! exponentials, ≈ 2 µs) are computed for `V` and the three L snapped to a logarithmic grid
+//! of 0.1 % ([`FILTER_GRID`]) and cached: in flight `V` changes a little every step, and
+//! without the grid every step would pay for them. The snap moves each filter's corner
+//! frequency by at most 0.05 %, far below the spectra's statistical scatter; it is a function
+//! of the current inputs only, so replays from a saved state stay bit-exact.
 //!
 //! # Randomness and state
 //!
@@ -646,10 +650,20 @@ fn cholesky_clamped(q: &[[f64; 3]; 3]) -> [[f64; 3]; 3] {
     l
 }
 
+/// Relative spacing of the logarithmic grid that `V` and the scale lengths are snapped to
+/// for the cached discretization (see the module docs).
+pub const FILTER_GRID: f64 = 1e-3;
+
+/// `x` snapped to the logarithmic grid, and its grid index (the cache key).
+fn snap(x: f64) -> (f64, i64) {
+    let k = (x.ln() / FILTER_GRID).round();
+    ((k * FILTER_GRID).exp(), k as i64)
+}
+
 /// The discrete filters for one `(dt, V, L_u, L_v, L_w)`.
 #[derive(Debug, Clone, Copy, PartialEq)]
 struct Discrete {
-    key: [u64; 5],
+    key: (u64, [i64; 4]),
     u: FirstOrder,
     p: FirstOrder,
     v: ThirdOrder,
@@ -779,22 +793,20 @@ impl Dryden {
         }
         let b = self.span_ft;
         let pi = std::f64::consts::PI;
-        let key = [
-            dt_s.to_bits(),
-            vt_fps.to_bits(),
-            scales.length_u_ft.to_bits(),
-            scales.length_v_ft.to_bits(),
-            scales.length_w_ft.to_bits(),
-        ];
+        let (v, kv) = snap(vt_fps);
+        let (lu, ku) = snap(scales.length_u_ft);
+        let (lv, klv) = snap(scales.length_v_ft);
+        let (lw, klw) = snap(scales.length_w_ft);
+        let key = (dt_s.to_bits(), [kv, ku, klv, klw]);
         let d = match self.cache {
             Some(d) if d.key == key => d,
             _ => {
                 let d = Discrete {
                     key,
-                    u: FirstOrder::new(vt_fps / scales.length_u_ft, dt_s),
-                    p: FirstOrder::new(pi * vt_fps / (4.0 * b), dt_s),
-                    v: ThirdOrder::new(vt_fps / scales.length_v_ft, pi * vt_fps / (3.0 * b), dt_s),
-                    w: ThirdOrder::new(vt_fps / scales.length_w_ft, pi * vt_fps / (4.0 * b), dt_s),
+                    u: FirstOrder::new(v / lu, dt_s),
+                    p: FirstOrder::new(pi * v / (4.0 * b), dt_s),
+                    v: ThirdOrder::new(v / lv, pi * v / (3.0 * b), dt_s),
+                    w: ThirdOrder::new(v / lw, pi * v / (4.0 * b), dt_s),
                 };
                 self.cache = Some(d);
                 d

@@ -26,7 +26,11 @@ fn the_pilot_station_load_factor_adds_pitch_acceleration_and_roll_yaw_coupling()
     let d = f16.derivatives(&x, &[0.9, 20.0, -15.0, -20.0]).unwrap();
     let (p, r, qdot) = (x[6], x[8], d.state_dot[7]);
     let expected = d.outputs[0] + 15.0 * (qdot - p * r) / 32.17;
-    assert!((d.outputs[5] - expected).abs() < 1e-12, "{} vs {expected}", d.outputs[5]);
+    assert!(
+        (d.outputs[5] - expected).abs() < 1e-12,
+        "{} vs {expected}",
+        d.outputs[5]
+    );
     // At the c.g. the two agree.
     let at_cg = f16.clone().with_pilot_station_ft([0.0; 3]).unwrap();
     let d0 = at_cg.derivatives(&x, &[0.9, 20.0, -15.0, -20.0]).unwrap();
