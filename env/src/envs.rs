@@ -14,7 +14,10 @@ use pyo3::types::{PyDict, PyDictMethods, PyString};
 
 use crate::errors::{value, Result};
 use crate::recorder::EpisodeRecorder;
-use crate::tasks::{Batch, BatchOut, Episode, Overrides, Task, TaskConfig, TaskError, TaskKind};
+use crate::tasks::{
+    info_layout, Batch, BatchOut, Episode, Overrides, Task, TaskConfig, TaskError, TaskKind,
+};
+use acsim::turbulence::Severity;
 
 fn kind_of(name: &str) -> Result<TaskKind> {
     TaskKind::from_name(name).ok_or_else(|| TaskError::UnknownTask(name.to_owned()).into())
@@ -27,6 +30,7 @@ fn config(
     trim_vt_fps: f64,
     trim_alt_ft: f64,
     reset_noise_scale: f64,
+    actuators: bool,
 ) -> TaskConfig {
     TaskConfig {
         agent_hz,
@@ -35,6 +39,7 @@ fn config(
         trim_vt_fps,
         trim_alt_ft,
         reset_noise_scale,
+        actuators,
     }
 }
 
@@ -76,7 +81,8 @@ fn var_names(info: &[VarInfo]) -> Vec<&'static str> {
 }
 
 /// `reset(options=...)` → overrides: `state`, `controls`, `target` (dicts of name → value),
-/// `commands` (rows of phi_rad, theta_rad), `waypoints` (rows of north_ft, east_ft, alt_ft).
+/// `commands` (rows of phi_rad, theta_rad), `waypoints` (rows of north_ft, east_ft, alt_ft),
+/// `wind_ned_fps` (3 numbers), `turbulence` (a severity name or None).
 fn parse_options(kind: TaskKind, options: Option<&Bound<'_, PyDict>>) -> Result<Overrides> {
     let mut o = Overrides::default();
     let Some(options) = options else {
@@ -102,15 +108,71 @@ fn parse_options(kind: TaskKind, options: Option<&Bound<'_, PyDict>>) -> Result<
                 })?;
                 o.waypoints = Some(rows);
             }
+            "wind_ned_fps" => {
+                let w: [f64; 3] = v.extract().map_err(|_| {
+                    value(
+                        "reset options: `wind_ned_fps` must be 3 numbers (north, east, down; ft/s)",
+                    )
+                })?;
+                if let Some(k) = w.iter().position(|c| !c.is_finite()) {
+                    return Err(value(format!(
+                        "reset options: wind_ned_fps[{k}] = {} is not finite",
+                        w[k]
+                    )));
+                }
+                o.wind_ned_fps = Some(w);
+            }
+            "turbulence" => {
+                if !v.is_none() {
+                    let name: String = v.extract().map_err(|_| {
+                        value(
+                            "reset options: `turbulence` must be None or a severity name \
+                             (none, light, moderate, severe)",
+                        )
+                    })?;
+                    let sev = Severity::from_name(&name)
+                        .map_err(|e| value(format!("reset options: turbulence: {e}")))?;
+                    o.turbulence = Some(sev);
+                }
+            }
             other => {
                 return Err(value(format!(
                     "reset options: unknown key `{other}` (expected state, controls, target, \
-                     commands or waypoints)"
+                     commands, waypoints, wind_ned_fps or turbulence)"
                 )))
             }
         }
     }
     Ok(o)
+}
+
+/// The action of `task` for the physical controls `controls` (validated).
+fn action_for<'py>(
+    task: &Task,
+    py: Python<'py>,
+    controls: PyReadonlyArray1<'py, f64>,
+) -> Result<Bound<'py, PyArray1<f32>>> {
+    let u: [f64; 4] = crate::model::fixed("controls", &controls)?;
+    if let Some(k) = u.iter().position(|v| !v.is_finite()) {
+        return Err(value(format!("controls[{k}] = {} is not finite", u[k])));
+    }
+    Ok(PyArray1::from_slice(py, &task.action_for(&u)))
+}
+
+/// Per-row reset options: a list of `n` dicts (or None: no overrides for that row).
+fn row_options(kind: TaskKind, o: &Bound<'_, PyAny>, n: usize) -> Result<Vec<Overrides>> {
+    let rows: Vec<Option<Bound<'_, PyDict>>> = o.extract().map_err(|_| {
+        value("reset options: expected a dict, or a list with one dict (or None) per env")
+    })?;
+    if rows.len() != n {
+        return Err(value(format!(
+            "reset options: expected {n} per-env entries, got {}",
+            rows.len()
+        )));
+    }
+    rows.iter()
+        .map(|d| parse_options(kind, d.as_ref()))
+        .collect()
 }
 
 /// The info dict of one env from its info row (see `Task::write_info`); `reward_keys` are the
@@ -121,24 +183,18 @@ fn info_dict<'py>(
     reward_keys: &[Py<PyString>],
     row: &[f64],
 ) -> PyResult<Bound<'py, PyDict>> {
+    use info_layout as l;
     let d = PyDict::new(py);
     let nt = kind.target_names().len();
-    d.set_item(intern!(py, "t_s"), row[0])?;
-    d.set_item(intern!(py, "state"), PyArray1::from_slice(py, &row[1..14]))?;
-    d.set_item(
-        intern!(py, "controls"),
-        PyArray1::from_slice(py, &row[14..18]),
-    )?;
-    d.set_item(
-        intern!(py, "outputs"),
-        PyArray1::from_slice(py, &row[18..23]),
-    )?;
-    d.set_item(
-        intern!(py, "target"),
-        PyArray1::from_slice(py, &row[23..23 + nt]),
-    )?;
+    let block = |a: usize, b: usize| PyArray1::from_slice(py, &row[a..b]);
+    d.set_item(intern!(py, "t_s"), row[l::T_S])?;
+    d.set_item(intern!(py, "state"), block(l::STATE, l::CONTROLS))?;
+    d.set_item(intern!(py, "controls"), block(l::CONTROLS, l::SURFACES))?;
+    d.set_item(intern!(py, "surfaces"), block(l::SURFACES, l::OUTPUTS))?;
+    d.set_item(intern!(py, "outputs"), block(l::OUTPUTS, l::TARGET))?;
+    d.set_item(intern!(py, "target"), block(l::TARGET, l::TARGET + nt))?;
     for (k, key) in reward_keys.iter().enumerate() {
-        d.set_item(key.bind(py), row[23 + nt + k])?;
+        d.set_item(key.bind(py), row[l::TARGET + nt + k])?;
     }
     d.set_item(intern!(py, "termination_reason"), row[row.len() - 1] as i64)?;
     Ok(d)
@@ -204,7 +260,7 @@ impl PyTask {
 impl PyTask {
     #[new]
     #[pyo3(signature = (task, *, agent_hz = 10.0, sim_hz = 100.0, xcg = 0.3,
-        trim_vt_fps = 500.0, trim_alt_ft = 10000.0, reset_noise_scale = 1.0))]
+        trim_vt_fps = 500.0, trim_alt_ft = 10000.0, reset_noise_scale = 1.0, actuators = true))]
     #[allow(clippy::too_many_arguments)]
     fn new(
         py: Python<'_>,
@@ -215,6 +271,7 @@ impl PyTask {
         trim_vt_fps: f64,
         trim_alt_ft: f64,
         reset_noise_scale: f64,
+        actuators: bool,
     ) -> Result<Self> {
         let kind = kind_of(task)?;
         let c = config(
@@ -224,6 +281,7 @@ impl PyTask {
             trim_vt_fps,
             trim_alt_ft,
             reset_noise_scale,
+            actuators,
         );
         let task = py.detach(|| Task::new(kind, c))?;
         let reward_keys = kind
@@ -328,6 +386,15 @@ impl PyTask {
     fn trim_action<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray1<f32>> {
         PyArray1::from_slice(py, &self.task.action_for(&self.task.trim_point().1))
     }
+    /// The action (4, float32, clipped to [-1, 1]) that commands the physical controls
+    /// `controls` (throttle, elevator_deg, aileron_deg, rudder_deg).
+    fn action_for<'py>(
+        &self,
+        py: Python<'py>,
+        controls: PyReadonlyArray1<'py, f64>,
+    ) -> Result<Bound<'py, PyArray1<f32>>> {
+        action_for(&self.task, py, controls)
+    }
     /// Agent steps since the reset.
     #[getter]
     fn steps(&self) -> Result<u64> {
@@ -357,7 +424,7 @@ impl PyTaskBatch {
     #[new]
     #[pyo3(signature = (task, rand, *, max_episode_steps = None, num_threads = 1,
         agent_hz = 10.0, sim_hz = 100.0, xcg = 0.3, trim_vt_fps = 500.0,
-        trim_alt_ft = 10000.0, reset_noise_scale = 1.0))]
+        trim_alt_ft = 10000.0, reset_noise_scale = 1.0, actuators = true))]
     #[allow(clippy::too_many_arguments)]
     fn new(
         py: Python<'_>,
@@ -371,6 +438,7 @@ impl PyTaskBatch {
         trim_vt_fps: f64,
         trim_alt_ft: f64,
         reset_noise_scale: f64,
+        actuators: bool,
     ) -> Result<Self> {
         let kind = kind_of(task)?;
         let c = config(
@@ -380,6 +448,7 @@ impl PyTaskBatch {
             trim_vt_fps,
             trim_alt_ft,
             reset_noise_scale,
+            actuators,
         );
         let n = rand.shape()[0];
         shape2("rand", rand.shape(), n, crate::tasks::N_RANDOM)?;
@@ -391,7 +460,8 @@ impl PyTaskBatch {
         Ok(PyTaskBatch { batch })
     }
 
-    /// Reset the envs where `mask` is true (all when None) from their rows of `rand`,
+    /// Reset the envs where `mask` is true (all when None) from their rows of `rand` and
+    /// the reset options (one dict for all rows, or a list with one dict or None per row),
     /// writing their rows of `obs` and `info`.
     #[pyo3(signature = (rand, obs, info, mask = None, options = None))]
     fn reset(
@@ -401,10 +471,17 @@ impl PyTaskBatch {
         mut obs: PyReadwriteArray2<'_, f32>,
         mut info: PyReadwriteArray2<'_, f64>,
         mask: Option<PyReadonlyArray1<'_, bool>>,
-        options: Option<&Bound<'_, PyDict>>,
+        options: Option<&Bound<'_, PyAny>>,
     ) -> Result<()> {
         let kind = self.batch.task().kind();
-        let over = parse_options(kind, options)?;
+        let over = match options {
+            None => Vec::new(),
+            Some(o) if o.is_none() => Vec::new(),
+            Some(o) => match o.cast::<PyDict>() {
+                Ok(d) => vec![parse_options(kind, Some(d))?],
+                Err(_) => row_options(kind, o, self.batch.len())?,
+            },
+        };
         let n = self.batch.len();
         shape2("rand", rand.shape(), n, crate::tasks::N_RANDOM)?;
         shape2("obs", obs.shape(), n, kind.obs_len())?;
@@ -421,8 +498,10 @@ impl PyTaskBatch {
     }
 
     /// One step of every env (envs that ended at the last step reset from their `rand` row
-    /// instead), writing `obs`, `reward`, `terminated`, `truncated` and `info`.
+    /// and, if given, their entry of `options`, a list with one dict or None per row),
+    /// writing `obs`, `reward`, `terminated`, `truncated` and `info`.
     #[allow(clippy::too_many_arguments)]
+    #[pyo3(signature = (actions, rand, obs, reward, terminated, truncated, info, options = None))]
     fn step(
         &mut self,
         py: Python<'_>,
@@ -433,9 +512,14 @@ impl PyTaskBatch {
         mut terminated: PyReadwriteArray1<'_, bool>,
         mut truncated: PyReadwriteArray1<'_, bool>,
         mut info: PyReadwriteArray2<'_, f64>,
+        options: Option<&Bound<'_, PyAny>>,
     ) -> Result<()> {
         let kind = self.batch.task().kind();
         let n = self.batch.len();
+        let over = match options {
+            Some(o) if !o.is_none() => row_options(kind, o, n)?,
+            _ => Vec::new(),
+        };
         shape2("actions", actions.shape(), n, crate::tasks::N_ACTIONS)?;
         shape2("rand", rand.shape(), n, crate::tasks::N_RANDOM)?;
         shape2("obs", obs.shape(), n, kind.obs_len())?;
@@ -450,8 +534,33 @@ impl PyTaskBatch {
             info: info.as_slice_mut()?,
         };
         let batch = &mut self.batch;
-        py.detach(|| batch.step(a, r, out))?;
+        py.detach(|| batch.step(a, r, &over, out))?;
         Ok(())
+    }
+
+    /// The action (4, float32, clipped to [-1, 1]) that commands the physical controls
+    /// `controls` (throttle, elevator_deg, aileron_deg, rudder_deg).
+    fn action_for<'py>(
+        &self,
+        py: Python<'py>,
+        controls: PyReadonlyArray1<'py, f64>,
+    ) -> Result<Bound<'py, PyArray1<f32>>> {
+        action_for(self.batch.task(), py, controls)
+    }
+    /// The trimmed starting state (13, core units).
+    #[getter]
+    fn trim_state<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray1<f64>> {
+        PyArray1::from_slice(py, &self.batch.task().trim_point().0)
+    }
+    /// The trimmed controls.
+    #[getter]
+    fn trim_controls<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray1<f64>> {
+        PyArray1::from_slice(py, &self.batch.task().trim_point().1)
+    }
+    /// Agent step, s.
+    #[getter]
+    fn dt_s(&self) -> f64 {
+        self.batch.task().dt_s()
     }
 
     /// Envs that ended at the last step (they reset at the next step).

@@ -33,6 +33,7 @@ value_errors!(
     acsim::DataError,
     acsim::linearize::UnknownVariable,
     crate::tasks::TaskError,
+    acsim::control::ControlError,
     numpy::AsSliceError,
     numpy::BorrowError,
 );

@@ -8,6 +8,7 @@
 //! native vector env.
 #![warn(missing_docs)]
 
+pub mod autopilot;
 pub mod envs;
 pub mod errors;
 pub mod model;
@@ -29,9 +30,11 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<model::PyLinearModel>()?;
     m.add_class::<model::PySimulation>()?;
     m.add_class::<model::PyTrajectory>()?;
+    m.add_class::<autopilot::PyAutopilot>()?;
     m.add_class::<envs::PyTask>()?;
     m.add_class::<envs::PyTaskBatch>()?;
     m.add_function(wrap_pyfunction!(envs::task_layout, m)?)?;
+    m.add_function(wrap_pyfunction!(model::gravity, m)?)?;
     m.add("STATE_NAMES", names(&STATE_INFO))?;
     m.add("CONTROL_NAMES", names(&CONTROL_INFO))?;
     m.add("OUTPUT_NAMES", names(&OUTPUT_INFO))?;
@@ -44,6 +47,21 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add("OBS_CLIP", tasks::OBS_CLIP)?;
     m.add("TERMINATION_REASONS", tasks::REASON_NAMES.to_vec())?;
     m.add("HAS_RERUN", recorder::AVAILABLE)?;
+    {
+        use tasks::info_layout as l;
+        let d = pyo3::types::PyDict::new(m.py());
+        for (k, v) in [
+            ("t_s", l::T_S),
+            ("state", l::STATE),
+            ("controls", l::CONTROLS),
+            ("surfaces", l::SURFACES),
+            ("outputs", l::OUTPUTS),
+            ("target", l::TARGET),
+        ] {
+            d.set_item(k, v)?;
+        }
+        m.add("INFO_OFFSETS", d)?;
+    }
     m.add("__version__", env!("CARGO_PKG_VERSION"))?;
     Ok(())
 }

@@ -11,8 +11,10 @@
 
 use core::f64::consts::{FRAC_PI_2, FRAC_PI_4, PI};
 
+use acsim::actuator::f16_actuators;
 use acsim::f16_model::{ctrl, POWER};
 use acsim::rigid_body::idx;
+use acsim::turbulence::{Dryden, Severity};
 use acsim::{
     trim, Aircraft, EnvelopePolicy, Integrator, SimConfig, SimError, Simulation, StepStatus,
     TrimError, TrimOptions, TrimTarget, VarKind, F16,
@@ -41,9 +43,30 @@ pub const ALT_RANGE_FT: [f64; 2] = [0.0, 45_000.0];
 
 const N_STATES: usize = 13;
 const N_CONTROLS: usize = 4;
-const N_OUTPUTS: usize = 5;
+const N_OUTPUTS: usize = acsim::f16_model::OUTPUT_INFO.len();
 const MAX_TARGET: usize = 4;
 const MAX_TERMS: usize = 5;
+/// The two reset uniforms (`rand[30]`, `rand[31]`, unused by the samplers) that make the
+/// turbulence seed: the gusts follow from `reset(seed=...)` like everything else.
+const TURBULENCE_SEED_RAND: [usize; 2] = [30, 31];
+
+/// Offsets of the blocks of an info row (see [`Task::write_info`]).
+pub mod info_layout {
+    use super::{N_CONTROLS, N_OUTPUTS, N_STATES};
+    /// Time, s.
+    pub const T_S: usize = 0;
+    /// State (13, core units).
+    pub const STATE: usize = 1;
+    /// Control commands (4).
+    pub const CONTROLS: usize = STATE + N_STATES;
+    /// Surface positions the aircraft sees (4): the actuator states, or the commands
+    /// without actuators.
+    pub const SURFACES: usize = CONTROLS + N_CONTROLS;
+    /// Outputs (6, `acsim.OUTPUT_NAMES`).
+    pub const OUTPUTS: usize = SURFACES + N_CONTROLS;
+    /// Targets, then reward terms, then the termination reason.
+    pub const TARGET: usize = OUTPUTS + N_OUTPUTS;
+}
 
 /// Why an episode ended (`info["termination_reason"]`).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
@@ -176,12 +199,7 @@ impl TaskKind {
 
     /// Length of one info row (see [`Task::write_info`]).
     pub fn info_len(self) -> usize {
-        1 + N_STATES
-            + N_CONTROLS
-            + N_OUTPUTS
-            + self.target_names().len()
-            + self.reward_terms().len()
-            + 1
+        info_layout::TARGET + self.target_names().len() + self.reward_terms().len() + 1
     }
 }
 
@@ -200,6 +218,9 @@ pub struct TaskConfig {
     pub trim_alt_ft: f64,
     /// Scale of the random perturbations at reset (0: start exactly at trim, targets fixed).
     pub reset_noise_scale: f64,
+    /// Fly the book's surface actuators ([`f16_actuators`]: first-order lags 1/20.2 s with
+    /// position and rate limits); off: the surfaces follow the actions instantly.
+    pub actuators: bool,
 }
 
 impl Default for TaskConfig {
@@ -212,6 +233,7 @@ impl Default for TaskConfig {
             trim_vt_fps: 500.0,
             trim_alt_ft: 10_000.0,
             reset_noise_scale: 1.0,
+            actuators: true,
         }
     }
 }
@@ -259,6 +281,11 @@ pub struct Overrides {
     pub commands: Option<Vec<[f64; 2]>>,
     /// Waypoints `(north_ft, east_ft, alt_ft)`.
     pub waypoints: Option<Vec<[f64; 3]>>,
+    /// Steady wind, NED, ft/s (the air mass's velocity; calm air when `None`).
+    pub wind_ned_fps: Option<[f64; 3]>,
+    /// Dryden turbulence severity (none when `None`); the seed comes from the reset's
+    /// random numbers.
+    pub turbulence: Option<Severity>,
 }
 
 impl Overrides {
@@ -435,6 +462,8 @@ impl Task {
                     surface_hi[a] = lim.max;
                 }
                 VarKind::State(s) => state_limits.push((s, lim.min, lim.max)),
+                // The F-16's envelope has no output limits; the task's own checks are above.
+                VarKind::Output(_) => {}
             }
         }
         let sim_config = SimConfig {
@@ -587,8 +616,7 @@ impl Task {
                 uc[k] = *v;
             }
         }
-        let sim = Simulation::new(self.aircraft.clone(), x, uc, 0.0, self.sim_config)
-            .map_err(|e| TaskError::Options(format!("initial state: {e}")))?;
+        let sim = self.new_sim(x, uc, rand, over)?;
 
         let mut target = [0.0; MAX_TARGET];
         let mut commands = [[0.0; 2]; N_COMMANDS];
@@ -690,6 +718,43 @@ impl Task {
         self.update_target(ep);
         ep.prev_dist_ft = self.waypoint_geometry(ep).0;
         Ok(())
+    }
+
+    /// The simulation of a new episode: the aircraft in the episode's wind, with the
+    /// actuators (if configured) and the turbulence (if asked for, seeded from `rand`).
+    fn new_sim(
+        &self,
+        x: [f64; N_STATES],
+        u: [f64; N_CONTROLS],
+        rand: &[f64],
+        over: &Overrides,
+    ) -> Result<Simulation<F16>, TaskError> {
+        let aircraft = match over.wind_ned_fps {
+            Some(w) if w != [0.0; 3] => self
+                .aircraft
+                .clone()
+                .with_wind_ned_fps(w)
+                .map_err(|e| TaskError::Options(format!("wind_ned_fps: {e}")))?,
+            _ => self.aircraft.clone(),
+        };
+        let mut sim = Simulation::new(aircraft, x, u, 0.0, self.sim_config)
+            .map_err(|e| TaskError::Options(format!("initial state: {e}")))?;
+        if self.config.actuators {
+            sim.set_actuators(f16_actuators())
+                .map_err(|e| TaskError::Options(format!("initial controls: {e}")))?;
+        }
+        if let Some(severity) = over.turbulence.filter(|s| *s != Severity::None) {
+            let [a, b] = TURBULENCE_SEED_RAND.map(|i| (rand[i] * 4_294_967_296.0) as u64);
+            let dryden = Dryden::new(
+                severity,
+                self.aircraft.data().constants.span_ft,
+                a << 32 | b,
+            )
+            .map_err(|e| TaskError::Options(format!("turbulence: {e}")))?;
+            sim.set_turbulence(Some(dryden))
+                .map_err(|e| TaskError::Options(format!("turbulence: {e}")))?;
+        }
+        Ok(sim)
     }
 
     /// Refresh time-varying targets (attitude command, current waypoint) into `ep.target`.
@@ -879,9 +944,10 @@ impl Task {
         }
     }
 
-    /// Write the info row of `ep` into `row` ([`TaskKind::info_len`] values): time (s),
-    /// state (13, core units), controls (4), outputs (5), targets, reward terms of the last
-    /// step (zeros after a reset), termination reason code.
+    /// Write the info row of `ep` into `row` ([`TaskKind::info_len`] values, offsets in
+    /// [`info_layout`]): time (s), state (13, core units), controls (4), surfaces (4),
+    /// outputs (6), targets, reward terms of the last step (zeros after a reset),
+    /// termination reason code.
     pub fn write_info(&self, ep: &Episode, row: &mut [f64]) {
         let mut k = 0;
         let mut put = |v: f64| {
@@ -891,6 +957,7 @@ impl Task {
         put(ep.sim.time_s());
         ep.sim.state().iter().for_each(|&v| put(v));
         ep.sim.controls().iter().for_each(|&v| put(v));
+        ep.sim.surfaces().iter().for_each(|&v| put(v));
         let outputs = ep
             .sim
             .derivatives()
@@ -1023,19 +1090,42 @@ impl Batch {
         Ok(())
     }
 
+    /// The overrides of row `i` from a list of none (defaults), one (shared) or `n` (one
+    /// per row).
+    fn row_overrides(over: &[Overrides], i: usize) -> &Overrides {
+        static DEFAULT: std::sync::OnceLock<Overrides> = std::sync::OnceLock::new();
+        match over.len() {
+            0 => DEFAULT.get_or_init(Overrides::default),
+            1 => &over[0],
+            _ => &over[i],
+        }
+    }
+
+    fn check_overrides(over: &[Overrides], n: usize) -> Result<(), TaskError> {
+        if over.len() > 1 && over.len() != n {
+            return Err(TaskError::Options(format!(
+                "expected none, one or {n} sets of reset options, got {}",
+                over.len()
+            )));
+        }
+        Ok(())
+    }
+
     /// Reset the envs where `mask` is true (all when `None`) from `rand` (`n × N_RANDOM`,
-    /// rows of other envs ignored), writing their info rows and every env's observation. Validates
-    /// everything first: on error nothing changed.
+    /// rows of other envs ignored) and the overrides (none, one shared or one per row),
+    /// writing their info rows and every env's observation. Validates everything first: on
+    /// error nothing changed.
     pub fn reset(
         &mut self,
         mask: Option<&[bool]>,
         rand: &[f64],
-        over: &Overrides,
+        over: &[Overrides],
         obs: &mut [f32],
         info: &mut [f64],
     ) -> Result<(), TaskError> {
         let n = self.len();
         Self::check_rand(rand, n)?;
+        Self::check_overrides(over, n)?;
         let (d, il) = (self.task.kind.obs_len(), self.task.kind.info_len());
         if mask.is_some_and(|m| m.len() != n) || obs.len() != n * d || info.len() != n * il {
             return Err(TaskError::Options(
@@ -1046,8 +1136,11 @@ impl Batch {
         let mut fresh = Vec::new();
         for i in (0..n).filter(|&i| selected(i)) {
             let mut ep = self.episodes[i].clone();
-            self.task
-                .reset(&mut ep, &rand[i * N_RANDOM..(i + 1) * N_RANDOM], over)?;
+            self.task.reset(
+                &mut ep,
+                &rand[i * N_RANDOM..(i + 1) * N_RANDOM],
+                Self::row_overrides(over, i),
+            )?;
             fresh.push((i, ep));
         }
         for (i, ep) in fresh {
@@ -1063,12 +1156,14 @@ impl Batch {
     }
 
     /// One step of every env (`actions`: `n × N_ACTIONS`): envs that ended at the previous
-    /// step are reset from their row of `rand` instead (reward 0, flags false). Actions are
-    /// validated first: on error nothing changed.
+    /// step are reset from their row of `rand` and their overrides (`over`: none, or one
+    /// per row; e.g. a domain randomization's draw) instead (reward 0, flags false). Actions
+    /// and overrides are validated first: on error nothing changed.
     pub fn step(
         &mut self,
         actions: &[f32],
         rand: &[f64],
+        over: &[Overrides],
         out: BatchOut<'_>,
     ) -> Result<(), TaskError> {
         let n = self.len();
@@ -1085,6 +1180,28 @@ impl Batch {
         }
         Self::check_rand(rand, n)?;
         self.check_out(&out)?;
+        // Overridden autoresets can fail (bad options): do them first, all or nothing; the
+        // rows then only write their outputs. Without overrides they cannot fail and run on
+        // the worker threads.
+        let pre_reset = !over.is_empty();
+        if pre_reset {
+            if over.len() != n {
+                return Err(TaskError::Options(format!(
+                    "expected {n} sets of autoreset options, got {}",
+                    over.len()
+                )));
+            }
+            let mut fresh = Vec::new();
+            for i in (0..n).filter(|&i| self.prev_done[i]) {
+                let mut ep = self.episodes[i].clone();
+                self.task
+                    .reset(&mut ep, &rand[i * N_RANDOM..(i + 1) * N_RANDOM], &over[i])?;
+                fresh.push((i, ep));
+            }
+            for (i, ep) in fresh {
+                self.episodes[i] = ep;
+            }
+        }
         let (d, il) = (self.task.kind.obs_len(), self.task.kind.info_len());
         let threads = self.pool.current_num_threads();
         // A few chunks per thread balance episodes that end early; one chunk when small.
@@ -1122,11 +1239,11 @@ impl Batch {
                 },
             );
         if rows >= n {
-            chunks.for_each(|c| c.run(task, max_steps));
+            chunks.for_each(|c| c.run(task, max_steps, pre_reset));
         } else {
             self.pool.scope(|s| {
                 for c in chunks {
-                    s.spawn(move |_| c.run(task, max_steps));
+                    s.spawn(move |_| c.run(task, max_steps, pre_reset));
                 }
             });
         }
@@ -1144,19 +1261,23 @@ struct Rows<'a> {
 }
 
 impl Rows<'_> {
-    fn run(self, task: &Task, max_steps: Option<u64>) {
+    /// Step the rows; rows that ended at the last step are reset here, or were reset
+    /// already (`pre_reset`, see [`Batch::step`]).
+    fn run(self, task: &Task, max_steps: Option<u64>, pre_reset: bool) {
         let (d, il) = (task.kind.obs_len(), task.kind.info_len());
         let o = self.out;
         for (j, ep) in self.eps.iter_mut().enumerate() {
             if self.done[j] {
-                // Validated random numbers, no overrides and a sampling box checked in
-                // `Task::new`: this reset cannot fail.
-                let res = task.reset(
-                    ep,
-                    &self.rnd[j * N_RANDOM..(j + 1) * N_RANDOM],
-                    &Overrides::default(),
-                );
-                debug_assert!(res.is_ok(), "autoreset failed: {res:?}");
+                if !pre_reset {
+                    // Validated random numbers, no overrides and a sampling box checked in
+                    // `Task::new`: this reset cannot fail.
+                    let res = task.reset(
+                        ep,
+                        &self.rnd[j * N_RANDOM..(j + 1) * N_RANDOM],
+                        &Overrides::default(),
+                    );
+                    debug_assert!(res.is_ok(), "autoreset failed: {res:?}");
+                }
                 o.reward[j] = 0.0;
                 o.terminated[j] = false;
                 o.truncated[j] = false;
@@ -1260,6 +1381,7 @@ mod tests {
                 .step(
                     &actions,
                     &r,
+                    &[],
                     BatchOut {
                         obs: &mut obs,
                         reward: &mut rew,

@@ -37,7 +37,7 @@ def test_check_case_derivatives_equal_the_book():
     xd, outputs = f16.derivatives(np.array(case["x"]), np.array(case["u"]))
     expected = np.array(case["xd_expected"])
     np.testing.assert_allclose(xd, expected, rtol=1e-6)
-    assert xd.shape == (13,) and outputs.shape == (5,)
+    assert xd.shape == (13,) and outputs.shape == (6,)
 
 
 def test_names_come_from_the_core():

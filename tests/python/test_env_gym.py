@@ -75,7 +75,8 @@ def test_spaces_and_step_contract():
     terms = [v for k, v in info.items() if k.startswith("reward_")]
     assert reward == pytest.approx(sum(terms), abs=1e-12)
     assert info["state"].shape == (13,) and info["controls"].shape == (4,)
-    assert info["outputs"].shape == (5,) and info["termination_reason"] == 0
+    assert info["outputs"].shape == (6,) and info["termination_reason"] == 0
+    assert info["surfaces"].shape == (4,)
 
 
 def test_action_scaling_and_sign_conventions():

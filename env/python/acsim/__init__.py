@@ -1,12 +1,15 @@
 """acsim — the Stevens & Lewis nonlinear F-16 from Rust, for engineers and for RL.
 
 Engineers: :class:`F16` (``derivatives``, ``trim``, ``linearize``), :class:`Simulation`
-(``step``, ``run``, ``get_state``/``set_state``), :class:`Trajectory` (``save_rrd``) and
-:func:`to_control` (a ``control.StateSpace`` when python-control is installed).
+(``step``, ``run``, ``get_state``/``set_state``, ``surfaces``; flat or round Earth, Euler or
+quaternion attitude, actuators, wind, Dryden turbulence), :class:`Trajectory`
+(``save_rrd``), :class:`Autopilot` (the core's F-16 autopilot), :func:`gravity` (WGS-84 +
+J2) and :func:`to_control` (a ``control.StateSpace`` when python-control is installed).
 
 RL: ``import acsim`` registers the Gymnasium envs ``acsim/F16AltitudeHold-v0``,
 ``acsim/F16HeadingHold-v0``, ``acsim/F16AttitudeTracking-v0`` and ``acsim/F16Waypoints-v0``,
-each with a native vector env (``gymnasium.make_vec``).
+each with a native vector env (``gymnasium.make_vec``); :class:`AutopilotPolicy` flies them
+with the core autopilot (a baseline).
 """
 
 from __future__ import annotations
@@ -19,6 +22,7 @@ import gymnasium as gym
 from acsim._core import (
     CONTROL_NAMES,
     HAS_RERUN,
+    INFO_OFFSETS,
     N_ACTIONS,
     N_RANDOM,
     OUTPUT_NAMES,
@@ -26,15 +30,22 @@ from acsim._core import (
     STATE_UNITS,
     TERMINATION_REASONS,
     F16,
+    Autopilot,
     LinearModel,
     Simulation,
     Trajectory,
     TrimResult,
     __version__,
+    gravity,
 )
+from acsim.baseline import AutopilotPolicy
 
 __all__ = [
     "F16",
+    "Autopilot",
+    "AutopilotPolicy",
+    "gravity",
+    "INFO_OFFSETS",
     "LinearModel",
     "Simulation",
     "Trajectory",

@@ -21,6 +21,7 @@ from gymnasium.vector import AutoresetMode, VectorEnv
 from gymnasium.vector.utils import batch_space
 
 from acsim import _core
+from acsim.envs.randomize import RandomizeSpec, Randomizer, merge_options
 from acsim.render import render_frame
 
 __all__ = ["F16Env", "F16VectorEnv", "RENDER_MODES"]
@@ -28,9 +29,13 @@ __all__ = ["F16Env", "F16VectorEnv", "RENDER_MODES"]
 #: Render modes of the single envs ("rerun" only in wheels built with the recorder).
 RENDER_MODES = ["rgb_array", "rerun"] if _core.HAS_RERUN else ["rgb_array"]
 
-_STATE_SLICE = slice(1, 14)
-_CONTROL_SLICE = slice(14, 18)
-_OUTPUT_SLICE = slice(18, 23)
+# Blocks of the Rust info rows (acsim._core.INFO_OFFSETS).
+_OFF = _core.INFO_OFFSETS
+_STATE_SLICE = slice(_OFF["state"], _OFF["controls"])
+_CONTROL_SLICE = slice(_OFF["controls"], _OFF["surfaces"])
+_SURFACE_SLICE = slice(_OFF["surfaces"], _OFF["outputs"])
+_OUTPUT_SLICE = slice(_OFF["outputs"], _OFF["target"])
+_TARGET = _OFF["target"]
 
 
 def _as_action(action: Any, shape: tuple[int, ...], what: str) -> np.ndarray:
@@ -63,6 +68,8 @@ class F16Env(gym.Env[np.ndarray, np.ndarray]):
         trim_vt_fps: float = 500.0,
         trim_alt_ft: float = 10_000.0,
         reset_noise_scale: float = 1.0,
+        actuators: bool = True,
+        randomize: Optional[RandomizeSpec] = None,
         rrd_path: Optional[str] = None,
     ) -> None:
         if render_mode is not None and render_mode not in RENDER_MODES:
@@ -76,8 +83,10 @@ class F16Env(gym.Env[np.ndarray, np.ndarray]):
             trim_vt_fps=trim_vt_fps,
             trim_alt_ft=trim_alt_ft,
             reset_noise_scale=reset_noise_scale,
+            actuators=bool(actuators),
         )
         self.obs_names, self.reward_terms, self.target_names = _core.task_layout(self._task_name)
+        self._randomize = None if randomize is None else Randomizer(randomize, self.target_names)
         self.metadata = {**type(self).metadata, "render_fps": float(agent_hz)}
         self.observation_space = spaces.Box(
             -_core.OBS_CLIP, _core.OBS_CLIP, (len(self.obs_names),), np.float32
@@ -100,6 +109,11 @@ class F16Env(gym.Env[np.ndarray, np.ndarray]):
         """Agent step, s."""
         return self._task.dt_s
 
+    def action_for(self, controls: npt.ArrayLike) -> np.ndarray:
+        """The action (float32, 4, clipped to [-1, 1]) that commands the physical controls
+        ``controls`` (throttle, elevator_deg, aileron_deg, rudder_deg)."""
+        return self._task.action_for(np.asarray(controls, dtype=np.float64))
+
     def reset(
         self, *, seed: Optional[int] = None, options: Optional[dict[str, Any]] = None
     ) -> tuple[np.ndarray, dict[str, Any]]:
@@ -107,6 +121,8 @@ class F16Env(gym.Env[np.ndarray, np.ndarray]):
         if self.render_mode == "rerun":
             # Complete the previous episode's file before the new episode's first sample.
             self._task.stop_recording()
+        if self._randomize is not None:
+            options = merge_options(self._randomize(self.np_random), options)
         obs, info = self._task.reset(self.np_random.random(_core.N_RANDOM), options)
         self._episode += 1
         if self.render_mode == "rerun":
@@ -181,6 +197,8 @@ class F16VectorEnv(VectorEnv[np.ndarray, np.ndarray, np.ndarray]):
         trim_vt_fps: float = 500.0,
         trim_alt_ft: float = 10_000.0,
         reset_noise_scale: float = 1.0,
+        actuators: bool = True,
+        randomize: Optional[RandomizeSpec] = None,
     ) -> None:
         if render_mode is not None and render_mode not in self.metadata["render_modes"]:
             raise ValueError(f"render_mode must be None or 'rgb_array', got {render_mode!r}")
@@ -203,6 +221,8 @@ class F16VectorEnv(VectorEnv[np.ndarray, np.ndarray, np.ndarray]):
             "render_fps": float(agent_hz),
             "autoreset_mode": autoreset_mode,
         }
+        self.obs_names, self.reward_terms, self.target_names = _core.task_layout(self._task_name)
+        self._randomize = None if randomize is None else Randomizer(randomize, self.target_names)
         self._rngs = [seeding.np_random(None)[0] for _ in range(self.num_envs)]
         self._rand = np.zeros((self.num_envs, _core.N_RANDOM))
         for i, g in enumerate(self._rngs):
@@ -218,10 +238,10 @@ class F16VectorEnv(VectorEnv[np.ndarray, np.ndarray, np.ndarray]):
             trim_vt_fps=trim_vt_fps,
             trim_alt_ft=trim_alt_ft,
             reset_noise_scale=reset_noise_scale,
+            actuators=bool(actuators),
         )
-        self.obs_names, self.reward_terms, self.target_names = _core.task_layout(self._task_name)
         self._obs_len = len(self.obs_names)
-        self._info_len = 1 + 13 + 4 + 5 + len(self.target_names) + len(self.reward_terms) + 1
+        self._info_len = _TARGET + len(self.target_names) + len(self.reward_terms) + 1
         self.single_observation_space = spaces.Box(
             -_core.OBS_CLIP, _core.OBS_CLIP, (self._obs_len,), np.float32
         )
@@ -232,10 +252,19 @@ class F16VectorEnv(VectorEnv[np.ndarray, np.ndarray, np.ndarray]):
         self._last_info: Optional[np.ndarray] = None
         self._was_reset = False
 
-    def _draw(self, rows: npt.NDArray[np.intp]) -> np.ndarray:
+    def _draw(
+        self, rows: npt.NDArray[np.intp], options: Optional[dict[str, Any]] = None
+    ) -> tuple[np.ndarray, Optional[list[Optional[dict[str, Any]]]]]:
+        """New random rows for the envs ``rows`` and, with a randomizer, their reset options
+        (drawn first from each env's generator, as the single env does)."""
+        per_row: Optional[list[Optional[dict[str, Any]]]] = None
+        if self._randomize is not None and len(rows):
+            per_row = [None] * self.num_envs
         for i in rows:
+            if per_row is not None:
+                per_row[i] = merge_options(self._randomize(self._rngs[i]), options)  # type: ignore[misc]
             self._rand[i] = self._rngs[i].random(_core.N_RANDOM)
-        return self._rand
+        return self._rand, per_row
 
     def _infos(self, buf: np.ndarray, mask: Optional[np.ndarray] = None) -> dict[str, Any]:
         """Infos as ``SyncVectorEnv`` builds them from the single env's info dicts."""
@@ -249,13 +278,15 @@ class F16VectorEnv(VectorEnv[np.ndarray, np.ndarray, np.ndarray]):
             "_state": m.copy(),
             "controls": buf[:, _CONTROL_SLICE],
             "_controls": m.copy(),
+            "surfaces": buf[:, _SURFACE_SLICE],
+            "_surfaces": m.copy(),
             "outputs": buf[:, _OUTPUT_SLICE],
             "_outputs": m.copy(),
-            "target": buf[:, 23 : 23 + nt],
+            "target": buf[:, _TARGET : _TARGET + nt],
             "_target": m.copy(),
         }
         for k, name in enumerate(self.reward_terms):
-            infos[f"reward_{name}"] = buf[:, 23 + nt + k]
+            infos[f"reward_{name}"] = buf[:, _TARGET + nt + k]
             infos[f"_reward_{name}"] = m.copy()
         infos["termination_reason"] = buf[:, -1].astype(np.int64)
         infos["_termination_reason"] = m.copy()
@@ -293,10 +324,12 @@ class F16VectorEnv(VectorEnv[np.ndarray, np.ndarray, np.ndarray]):
             # As Env.reset: a seed reseeds; no seed keeps the env's generator.
             if s is not None or not self._was_reset:
                 self._rngs[i] = seeding.np_random(s)[0]
-        rand = self._draw(rows)
+        rand, per_row = self._draw(rows, options or None)
         obs = np.empty((n, self._obs_len), dtype=np.float32)
         buf = np.zeros((n, self._info_len))
-        self._batch.reset(rand, obs, buf, mask=mask, options=options or None)
+        self._batch.reset(
+            rand, obs, buf, mask=mask, options=per_row if per_row is not None else (options or None)
+        )
         self._was_reset = True
         if mask is None:
             self._prev_done = np.zeros(n, dtype=np.bool_)
@@ -318,13 +351,13 @@ class F16VectorEnv(VectorEnv[np.ndarray, np.ndarray, np.ndarray]):
             actions = _as_action(actions, (n, _core.N_ACTIONS), "actions")
         if not self._was_reset:
             raise gym.error.ResetNeeded("call reset() before step()")
-        rand = self._draw(np.flatnonzero(self._prev_done))
+        rand, per_row = self._draw(np.flatnonzero(self._prev_done))
         obs = np.empty((n, self._obs_len), dtype=np.float32)
         reward = np.empty(n)
         terminated = np.empty(n, dtype=np.bool_)
         truncated = np.empty(n, dtype=np.bool_)
         buf = np.empty((n, self._info_len))
-        self._batch.step(actions, rand, obs, reward, terminated, truncated, buf)
+        self._batch.step(actions, rand, obs, reward, terminated, truncated, buf, per_row)
         done = terminated | truncated
         infos = self._infos(buf)
         if self.autoreset_mode == AutoresetMode.SAME_STEP and done.any():
@@ -335,9 +368,9 @@ class F16VectorEnv(VectorEnv[np.ndarray, np.ndarray, np.ndarray]):
             for k, v in final_info.items():
                 if not k.startswith("_"):
                     v[~done] = 0
-            rand = self._draw(np.flatnonzero(done))
+            rand, per_row = self._draw(np.flatnonzero(done))
             fresh = np.zeros_like(buf)
-            self._batch.reset(rand, obs, fresh, mask=done)
+            self._batch.reset(rand, obs, fresh, mask=done, options=per_row)
             buf[done] = fresh[done]
             infos = self._infos(buf)
             infos["final_obs"], infos["_final_obs"] = final_obs, done.copy()
@@ -356,7 +389,7 @@ class F16VectorEnv(VectorEnv[np.ndarray, np.ndarray, np.ndarray]):
             raise gym.error.ResetNeeded("call reset() before render()")
         frames = []
         for row in self._last_info:
-            info = {"state": row[_STATE_SLICE], "target": row[23 : 23 + len(self.target_names)]}
+            info = {"state": row[_STATE_SLICE], "target": row[_TARGET : _TARGET + len(self.target_names)]}
             frames.append(render_frame(self._task_name, info, [(row[10], row[11])]))
         return tuple(frames)
 

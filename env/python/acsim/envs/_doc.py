@@ -45,8 +45,10 @@ INFO = """
     ``t_s`` (s), ``state`` (13 float64 in ``acsim.STATE_NAMES`` order: vt_fps, alpha_rad,
     beta_rad, phi_rad, theta_rad, psi_rad, p_rps, q_rps, r_rps, north_ft, east_ft, alt_ft,
     power_pct), ``controls`` (4, ``acsim.CONTROL_NAMES``: throttle, elevator_deg,
-    aileron_deg, rudder_deg), ``outputs`` (5, ``acsim.OUTPUT_NAMES``: an_g, alat_g, mach,
-    qbar_psf, thrust_lbf), ``target`` (the task's targets, below), one ``reward_<term>`` float
+    aileron_deg, rudder_deg; the commands), ``surfaces`` (4, same order: the positions the
+    aircraft sees — the actuator states, equal to ``controls`` with ``actuators=False``),
+    ``outputs`` (6, ``acsim.OUTPUT_NAMES``: an_g, alat_g, mach, qbar_psf, thrust_lbf,
+    an_pilot_g), ``target`` (the task's targets, below), one ``reward_<term>`` float
     per reward term (zeros after a reset) and ``termination_reason`` (int, index into
     ``acsim.TERMINATION_REASONS``: running, crash, envelope, domain, success).
 """
