@@ -13,6 +13,7 @@ from __future__ import annotations
 
 import argparse
 import time
+from typing import Any
 
 import gymnasium as gym
 import numpy as np
@@ -53,9 +54,11 @@ def train(
     seed: int = 0,
     num_threads: int | None = None,
     verbose: bool = True,
-) -> list[float]:
+    return_policy: bool = False,
+) -> Any:
     """Run CEM; returns the return of the distribution's mean after each iteration (index 0:
-    the initial policy, which holds the trim)."""
+    the initial policy, which holds the trim) and, with ``return_policy``, also the final mean
+    parameters (see :func:`policy`)."""
     env = gym.make_vec(ENV_ID, num_envs=population * episodes, max_episode_steps=steps, num_threads=num_threads)
     probe = gym.make_vec(ENV_ID, num_envs=episodes, max_episode_steps=steps, num_threads=num_threads)
     n_obs = env.single_observation_space.shape[0]
@@ -84,7 +87,15 @@ def train(
             )
     env.close()
     probe.close()
-    return history
+    return (history, mean) if return_policy else history
+
+
+def policy(params: np.ndarray, obs: np.ndarray) -> np.ndarray:
+    """The linear policy ``tanh(W · obs + b)`` of a parameter vector (one obs or a batch)."""
+    n_obs = obs.shape[-1]
+    w = params[: n_obs * 4].reshape(4, n_obs)
+    b = params[n_obs * 4 :]
+    return np.tanh(obs @ w.T + b).astype(np.float32)
 
 
 def main() -> None:

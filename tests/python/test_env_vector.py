@@ -61,6 +61,47 @@ def test_native_equals_sync_vector_env(env_id, mode):
         assert_same(native.step(a), sync.step(a), f"after mask {t}")
 
 
+RANDOMIZE = {
+    "wind_ned_fps": [(-30.0, 30.0), (-30.0, 30.0), 0.0],
+    "turbulence": ["light", "moderate", "severe"],
+    "state": {"vt_fps": (450.0, 550.0)},
+}
+
+
+@pytest.mark.parametrize("env_id", IDS)
+@pytest.mark.parametrize("mode", ["next_step", "same_step"])
+def test_native_equals_sync_with_actuators_turbulence_and_randomization(env_id, mode):
+    """Actuators (the default), turbulence seeded from each sub-env's generator and a
+    domain randomization drawn at every reset, autoresets included."""
+    n, steps = 4, 25
+    kw = dict(num_envs=n, max_episode_steps=7, randomize=RANDOMIZE)
+    native = gym.make_vec(env_id, autoreset_mode=mode, **kw)
+    sync = gym.make_vec(
+        env_id, vectorization_mode="sync",
+        vector_kwargs={"autoreset_mode": AutoresetMode[mode.upper()]}, **kw,
+    )
+    assert_same(native.reset(seed=3), sync.reset(seed=3), "reset")
+    for t, a in enumerate(actions(n, steps)):
+        assert_same(native.step(a), sync.step(a), f"step {t}")
+    # Explicit options (turbulence, wind) over the drawn ones, on a masked reset.
+    mask = np.array([False, True, True, False])
+    opts = {"reset_mask": mask, "turbulence": "severe", "wind_ned_fps": [5.0, -5.0, 1.0]}
+    assert_same(native.reset(options=dict(opts)), sync.reset(options=dict(opts)), "masked")
+    for t, a in enumerate(actions(n, 9, seed=2)):
+        assert_same(native.step(a), sync.step(a), f"after mask {t}")
+
+
+def test_vector_actuators_off_equals_sync():
+    env_id, n = "acsim/F16HeadingHold-v0", 3
+    native = gym.make_vec(env_id, num_envs=n, actuators=False, max_episode_steps=6)
+    sync = gym.make_vec(env_id, num_envs=n, vectorization_mode="sync", actuators=False, max_episode_steps=6)
+    assert_same(native.reset(seed=0), sync.reset(seed=0), "reset")
+    for t, a in enumerate(actions(n, 10)):
+        out = native.step(a)
+        assert_same(out, sync.step(a), f"step {t}")
+        np.testing.assert_array_equal(out[4]["surfaces"], out[4]["controls"])
+
+
 def test_vector_rows_equal_single_envs_with_autoreset():
     env_id, n, steps = "acsim/F16AttitudeTracking-v0", 6, 40
     vec = gym.make_vec(env_id, num_envs=n, max_episode_steps=13, num_threads=2)

@@ -1,6 +1,7 @@
 """Type stubs of the native module ``acsim._core`` (checked with ``mypy.stubtest``)."""
 
 from os import PathLike
+from collections.abc import Sequence
 from typing import Any, Optional, Union, final
 
 import numpy as np
@@ -20,11 +21,14 @@ N_ACTIONS: int
 OBS_CLIP: float
 TERMINATION_REASONS: list[str]
 HAS_RERUN: bool
+INFO_OFFSETS: dict[str, int]
 __version__: str
 __all__ = [
+    "Autopilot",
     "CONTROL_NAMES",
     "F16",
     "HAS_RERUN",
+    "INFO_OFFSETS",
     "LinearModel",
     "N_ACTIONS",
     "N_RANDOM",
@@ -39,10 +43,12 @@ __all__ = [
     "Trajectory",
     "TrimResult",
     "__version__",
+    "gravity",
     "task_layout",
 ]
 
 def task_layout(task: str) -> tuple[list[str], list[str], list[str]]: ...
+def gravity(lat_deg: float, alt_ft: float) -> dict[str, float]: ...
 @final
 class F16:
     state_names: list[str]
@@ -112,6 +118,14 @@ class Simulation:
         t0_s: float = 0.0,
         integrator: str = "rk4",
         max_step_s: float = 0.01,
+        actuators: bool = False,
+        turbulence: Optional[str] = None,
+        seed: int = 0,
+        wind_ned_fps: Optional[Sequence[float]] = None,
+        earth: str = "flat",
+        attitude: Optional[str] = None,
+        lat_deg: Optional[float] = None,
+        lon_deg: Optional[float] = None,
     ) -> Simulation: ...
     @property
     def time_s(self) -> float: ...
@@ -119,6 +133,23 @@ class Simulation:
     def ended(self) -> bool: ...
     @property
     def events(self) -> list[str]: ...
+    @property
+    def earth(self) -> str: ...
+    @property
+    def attitude(self) -> str: ...
+    @property
+    def actuators(self) -> bool: ...
+    @property
+    def turbulence(self) -> Optional[str]: ...
+    @property
+    def wind_ned_fps(self) -> list[float]: ...
+    @property
+    def state_names(self) -> list[str]: ...
+    @property
+    def output_names(self) -> list[str]: ...
+    @property
+    def surfaces(self) -> _F64: ...
+    def get_outputs(self) -> _F64: ...
     def get_state(self) -> _F64: ...
     def set_state(self, state: _F64) -> None: ...
     def get_controls(self) -> _F64: ...
@@ -146,6 +177,23 @@ class Trajectory:
     def save_rrd(self, path: _Path, application_id: str = "acsim") -> None: ...
 
 @final
+class Autopilot:
+    state_names: list[str]
+    def __new__(cls, trim_state: _F64, trim_controls: _F64, dt_s: float) -> Autopilot: ...
+    def step(
+        self, state: _F64, an_g: float, alt_cmd_ft: float, heading_cmd_deg: float, vt_cmd_fps: float
+    ) -> _F64: ...
+    def reset(self) -> None: ...
+    @property
+    def state(self) -> _F64: ...
+    @state.setter
+    def state(self, state: _F64) -> None: ...
+    @property
+    def dt_s(self) -> float: ...
+    @property
+    def gains(self) -> dict[str, float]: ...
+
+@final
 class Task:
     def __new__(
         cls,
@@ -157,9 +205,11 @@ class Task:
         trim_vt_fps: float = 500.0,
         trim_alt_ft: float = 10000.0,
         reset_noise_scale: float = 1.0,
+        actuators: bool = True,
     ) -> Task: ...
     def reset(self, rand: _F64, options: Optional[dict[str, Any]] = None) -> tuple[_F32, dict[str, Any]]: ...
     def step(self, action: _F32) -> tuple[_F32, float, bool, dict[str, Any]]: ...
+    def action_for(self, controls: _F64) -> _F32: ...
     def start_recording(self, path: _Path) -> None: ...
     def stop_recording(self) -> None: ...
     @property
@@ -190,6 +240,7 @@ class TaskBatch:
         trim_vt_fps: float = 500.0,
         trim_alt_ft: float = 10000.0,
         reset_noise_scale: float = 1.0,
+        actuators: bool = True,
     ) -> TaskBatch: ...
     def reset(
         self,
@@ -197,7 +248,7 @@ class TaskBatch:
         obs: _F32,
         info: _F64,
         mask: Optional[_Bool] = None,
-        options: Optional[dict[str, Any]] = None,
+        options: Union[None, dict[str, Any], Sequence[Optional[dict[str, Any]]]] = None,
     ) -> None: ...
     def step(
         self,
@@ -208,7 +259,15 @@ class TaskBatch:
         terminated: _Bool,
         truncated: _Bool,
         info: _F64,
+        options: Optional[Sequence[Optional[dict[str, Any]]]] = None,
     ) -> None: ...
+    def action_for(self, controls: _F64) -> _F32: ...
+    @property
+    def trim_state(self) -> _F64: ...
+    @property
+    def trim_controls(self) -> _F64: ...
+    @property
+    def dt_s(self) -> float: ...
     @property
     def prev_done(self) -> _Bool: ...
     def states(self) -> _F64: ...
