@@ -6,7 +6,9 @@
 Prints: single-env agent steps/s at 10 Hz agent / 100 Hz RK4 (10 sub-steps) and at one
 sub-step, next to a no-op Gymnasium env (the Python floor); the native vector env's env-steps/s
 at N = 64 … 4096 on 1 and 2 threads (one RK4 sub-step per env-step), next to Gymnasium's
-SyncVectorEnv of the single env; reset time; and, when the ``jsbsim`` package is installed,
+SyncVectorEnv of the single env; reset time; the cost of the actuators (on by default; each
+figure also with ``actuators=False``) and of moderate turbulence; and, when the ``jsbsim``
+package is installed,
 JSBSim's f16 stepped at the same rates. Actions are pre-sampled (``Box.sample()`` alone costs
 ≈ 26 µs).
 """
@@ -116,30 +118,41 @@ def main() -> None:
     for label, kw, sub in [("10 Hz agent, 100 Hz RK4", {}, 10), ("10 Hz agent, 10 Hz RK4 ", {"sim_hz": 10.0}, 1)]:
         raw = single(F16AltitudeHoldEnv(**kw), steps)
         made = single(gym.make(ENV_ID, **kw), steps)
+        off = single(F16AltitudeHoldEnv(actuators=False, **kw), steps)
         js = jsbsim_rate(steps // 4, sub)
         jtxt = f"; JSBSim f16 {js:,.0f}/s (acsim ×{raw / js:.1f})" if js else "; JSBSim not installed"
         print(
             f"  {label}: {raw:10,.0f} steps/s ({1e6 / raw:.2f} µs), gym.make {made:10,.0f}/s"
             f"  = no-op ×{noop / raw:.1f} slower{jtxt}"
         )
-    env = F16AltitudeHoldEnv()
-    env.reset(seed=0)
-    r = rate(lambda _k: env.reset(), steps // 4)
-    print(f"  reset: {1e6 / r:.2f} µs  (target ≤ 20 µs)")
+        print(f"    actuators off: {off:10,.0f} steps/s ({1e6 / off:.2f} µs; actuators cost ×{off / raw:.3f})")
+    turb = F16AltitudeHoldEnv()
+    turb.reset(seed=0, options={"turbulence": "moderate"})
+    tr = rate(lambda k: turb.step(turb.trim_action), steps)
+    print(f"  moderate turbulence (10 sub-steps): {tr:10,.0f} steps/s ({1e6 / tr:.2f} µs)")
+    for act in (True, False):
+        env = F16AltitudeHoldEnv(actuators=act)
+        env.reset(seed=0)
+        r = rate(lambda _k: env.reset(), steps // 4)
+        print(f"  reset (actuators={act}): {1e6 / r:.2f} µs  (target ≤ 20 µs)")
     print()
     print("vector env, one RK4 sub-step per env-step (agent_hz = sim_hz = 100)")
-    print(f"  {'N':>5} {'1 thread':>14} {'2 threads':>14} {'2 vs 1':>7} {'SyncVectorEnv':>14} {'native/sync':>11}")
+    print(
+        f"  {'N':>5} {'1 thread':>14} {'2 threads':>14} {'2 vs 1':>7} {'SyncVectorEnv':>14} {'native/sync':>11}"
+        f" {'2 thr, act. off':>15}"
+    )
     for n in sizes:
         kw = dict(agent_hz=100.0, sim_hz=100.0)
         vsteps = max(20, (200_000 if not a.quick else 40_000) // n)
         r1 = vector(gym.make_vec(ENV_ID, num_envs=n, num_threads=1, **kw), vsteps)
         r2 = vector(gym.make_vec(ENV_ID, num_envs=n, num_threads=2, **kw), vsteps)
+        r2_off = vector(gym.make_vec(ENV_ID, num_envs=n, num_threads=2, actuators=False, **kw), vsteps)
         if n <= 256:
             sync = vector(gym.make_vec(ENV_ID, num_envs=n, vectorization_mode="sync", **kw), max(5, vsteps // 20))
             stxt = f"{sync:14,.0f} {r2 / sync:10.1f}×"
         else:
             stxt = f"{'—':>14} {'—':>11}"
-        print(f"  {n:5d} {r1:14,.0f} {r2:14,.0f} {r2 / r1:6.2f}× {stxt}")
+        print(f"  {n:5d} {r1:14,.0f} {r2:14,.0f} {r2 / r1:6.2f}× {stxt} {r2_off:15,.0f}")
     print("(targets: ≥ 100 k agent steps/s single env at 10 sub-steps; ≥ 2 M env-steps/s vector on 2 cores)")
 
 

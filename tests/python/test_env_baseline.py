@@ -10,9 +10,9 @@ import acsim  # noqa: E402  (make test builds and installs the wheel)
 
 ALT = "acsim/F16AltitudeHold-v0"
 
-# Measured (env/README.md, `python env/examples/baselines.py`): mean return 580 over 20
-# seeded episodes (min 563, of 600), final altitude error < 0.2 ft. The bounds leave margin
-# for platform rounding, not for a worse controller.
+# Measured (env/README.md, `python env/examples/baselines.py --episodes 20`): mean return
+# 577.7 over seeds 0-19 (min 544.7, of 600), 580.3 over seeds 0-4 used here; final altitude
+# error < 0.2 ft. The bounds leave margin for platform rounding, not for a worse controller.
 MIN_MEAN_RETURN = 560.0
 MAX_FINAL_ALT_ERROR_FT = 5.0
 MAX_LATE_ALT_ERROR_FT = 25.0  # over the last 20 s of each episode

@@ -9,7 +9,12 @@ ACTION_SPACE = """
 
     ``Box(-1, 1, (4,), float32)``, scaled linearly to the surface ranges of the book's data
     envelope (Stevens & Lewis, 3rd ed., App. A) and held for one agent step. Values outside
-    [-1, 1] are clipped; NaN/Inf or a wrong shape raise ``ValueError``.
+    [-1, 1] are clipped; NaN/Inf or a wrong shape raise ``ValueError``. The actions are
+    *commands*: with ``actuators=True`` (the default) the elevator, aileron and rudder move
+    through the book's servos — first-order lags 20.2/(s + 20.2) with rate limits 60, 80 and
+    120 °/s and the position limits below (Stevens & Lewis Sec. 4.x; ``acsim::actuator``);
+    the throttle is direct (the engine has its own lag). ``info["surfaces"]`` has the
+    positions the aircraft sees.
 
     | Num | Action   | -1       | +1       | Unit | Sign convention (book)            |
     |-----|----------|----------|----------|------|-----------------------------------|
@@ -71,7 +76,8 @@ ARGUMENTS = """
     ## Arguments
 
     ``gymnasium.make("{id}", render_mode=None, agent_hz=10.0, sim_hz=100.0, xcg=0.3,
-    trim_vt_fps=500.0, trim_alt_ft=10000.0, reset_noise_scale=1.0, rrd_path=None)``
+    trim_vt_fps=500.0, trim_alt_ft=10000.0, reset_noise_scale=1.0, actuators=True,
+    randomize=None, rrd_path=None)``
 
     | Parameter           | Default  | Description                                                  |
     |---------------------|----------|--------------------------------------------------------------|
@@ -82,11 +88,19 @@ ARGUMENTS = """
     | trim_vt_fps         | 500.0    | airspeed of the trimmed starting condition, ft/s             |
     | trim_alt_ft         | 10000.0  | altitude of the trimmed starting condition, ft               |
     | reset_noise_scale   | 1.0      | scale of all reset perturbations (0: start exactly at trim, fixed targets) |
+    | actuators           | True     | fly the book's surface servos (lag 1/20.2 s, rate and position limits); ``False``: the surfaces follow the actions instantly |
+    | randomize           | None     | domain randomization: a dict of distributions shaped like the reset options (``{{"wind_ned_fps": [(-30, 30), (-30, 30), 0.0], "turbulence": ["none", "light"], "state": {{"vt_fps": (450, 550)}}}}``) or a callable ``f(np_random) -> options``, drawn at every reset (autoresets included) from ``np_random``; see ``acsim.envs.randomize`` |
     | rrd_path            | None     | ``"rerun"`` mode: file name template with ``{{episode}}`` (default ``acsim_recordings/<Env>-<pid>-<id>-{{episode:04d}}.rrd``) |
 
     ``reset(options=...)`` overrides the sampled initial condition and targets:
     ``{{"state": {{"alt_ft": 12000.0, ...}}, "controls": {{"throttle": 0.2}}, "target": {{...}}}}``
     (names as in ``acsim.STATE_NAMES``, ``acsim.CONTROL_NAMES`` and the targets below){extra}
+    It also sets the episode's air: ``"wind_ned_fps": [north, east, down]`` (steady wind, ft/s;
+    the aerodynamics see the air-relative velocity, the ground track drifts) and
+    ``"turbulence": "light" | "moderate" | "severe" | "none" | None`` (Dryden, MIL-F-8785C,
+    seeded from the reset's ``np_random`` draw, so ``reset(seed=...)`` repeats the gusts).
+    Options given here win over those drawn by ``randomize`` (per name inside ``state``,
+    ``controls`` and ``target``). Bad options raise ``ValueError`` naming the option.
 """
 
 VECTOR = """
@@ -102,5 +116,7 @@ VECTOR = """
 VERSION = """
     ## Version History
 
-    * v0: initial version.
+    * v0: initial version; surface actuators on by default, wind, turbulence and domain
+      randomization options, ``info["surfaces"]`` and the 6th output (``an_pilot_g``) added
+      before the first release.
 """
