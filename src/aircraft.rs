@@ -17,6 +17,19 @@ pub struct VarInfo {
     pub description: &'static str,
 }
 
+/// A [`VarInfo`] in a `const` table.
+pub(crate) const fn var(
+    name: &'static str,
+    unit: &'static str,
+    description: &'static str,
+) -> VarInfo {
+    VarInfo {
+        name,
+        unit,
+        description,
+    }
+}
+
 /// Which vector a variable lives in.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum VarKind {

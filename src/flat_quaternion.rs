@@ -8,9 +8,10 @@
 //! The quaternion (NED → body) is normalized after every integration step
 //! ([`Aircraft::project_state`]); Euler angles are outputs.
 
-use crate::aircraft::{check_finite, check_open_domain, Aircraft, Derivatives, VarInfo};
+use crate::aircraft::{check_finite, check_open_domain, var, Aircraft, Derivatives, VarInfo};
 use crate::airframe::{body_velocity_fps, AirRelative, Airframe, Gust};
 use crate::error::{DataError, ModelError};
+use crate::f16_model::OUTPUT_INFO as F16_OUT;
 use crate::quaternion::Quaternion;
 use crate::rigid_body::{angular_acceleration, idx as euler_idx, wind_axis_rates};
 use crate::sensors::{accelerometer_fps2, normal_load_factor_g};
@@ -46,14 +47,6 @@ pub type QuatState = [f64; 14];
 /// Outputs (9): [`OUTPUT_INFO`] order.
 pub type QuatOutputs = [f64; 9];
 
-const fn var(name: &'static str, unit: &'static str, description: &'static str) -> VarInfo {
-    VarInfo {
-        name,
-        unit,
-        description,
-    }
-}
-
 /// The state variables.
 pub const STATE_INFO: [VarInfo; 14] = [
     var("vt_fps", "ft/s", "true airspeed"),
@@ -74,12 +67,12 @@ pub const STATE_INFO: [VarInfo; 14] = [
 
 /// The outputs: the F-16's six, then the Euler angles.
 pub const OUTPUT_INFO: [VarInfo; 9] = [
-    var("an_g", "g", "normal load factor -AZ/g at the c.g."),
-    var("alat_g", "g", "lateral load factor AY/g at the c.g."),
-    var("mach", "1", "Mach number"),
-    var("qbar_psf", "lbf/ft^2", "dynamic pressure"),
-    var("thrust_lbf", "lbf", "engine thrust"),
-    var("an_pilot_g", "g", "normal load factor at the pilot station"),
+    F16_OUT[0],
+    F16_OUT[1],
+    F16_OUT[2],
+    F16_OUT[3],
+    F16_OUT[4],
+    F16_OUT[5],
     var("phi_rad", "rad", "roll angle (Euler, from the quaternion)"),
     var(
         "theta_rad",

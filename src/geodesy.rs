@@ -15,6 +15,7 @@
 //! is more than ~1.5e5 ft from the Earth's centre (outside the evolute of the meridian
 //! ellipse, where the nearest ellipsoid point is unique); every altitude down to −a/2 is.
 
+use crate::vec3::cross;
 use thiserror::Error;
 
 /// Gravitational constant times the Earth's mass, GM, ft³/s² (WGS-84, DESIGN §4.2).
@@ -275,15 +276,6 @@ pub fn ecef_to_ned_dcm(lat_rad: f64, lon_rad: f64) -> [[f64; 3]; 3] {
         [c[0][0], c[1][0], c[2][0]],
         [c[0][1], c[1][1], c[2][1]],
         [c[0][2], c[1][2], c[2][2]],
-    ]
-}
-
-#[inline]
-pub(crate) fn cross(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
-    [
-        a[1] * b[2] - a[2] * b[1],
-        a[2] * b[0] - a[0] * b[2],
-        a[0] * b[1] - a[1] * b[0],
     ]
 }
 

@@ -54,6 +54,7 @@ pub mod transfer;
 pub mod transport;
 pub mod trim;
 pub mod turbulence;
+pub mod vec3;
 pub mod vector;
 
 pub use actuator::Actuator;

@@ -20,6 +20,8 @@
 
 use std::ops::Mul;
 
+use crate::vec3::cross;
+
 /// A quaternion `w + x i + y j + z k`, scalar part first.
 ///
 /// As an attitude it is the rotation from a reference frame to the body frame (see the
@@ -283,15 +285,6 @@ impl std::ops::Neg for Quaternion {
     fn neg(self) -> Quaternion {
         Quaternion::new(-self.w, -self.x, -self.y, -self.z)
     }
-}
-
-#[inline]
-fn cross(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
-    [
-        a[1] * b[2] - a[2] * b[1],
-        a[2] * b[0] - a[0] * b[2],
-        a[0] * b[1] - a[1] * b[0],
-    ]
 }
 
 #[cfg(test)]

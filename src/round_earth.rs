@@ -17,10 +17,11 @@
 //! velocity and Euler angles relative to the local NED frame.
 
 use crate::aircraft::{
-    check_finite, check_open_domain, Aircraft, Derivatives, EnvelopeLimit, VarInfo, VarKind,
+    check_finite, check_open_domain, var, Aircraft, Derivatives, EnvelopeLimit, VarInfo, VarKind,
 };
 use crate::airframe::{body_velocity_fps, AirRelative, Airframe, Gust, Loads};
 use crate::error::{DataError, ModelError};
+use crate::f16_model::OUTPUT_INFO as F16_OUT;
 use crate::flat_quaternion::check_quaternion;
 use crate::geodesy::{
     ecef_to_eci, ecef_to_geodetic, eci_to_ecef, geodetic_to_ecef, meridian_radius_ft,
@@ -29,7 +30,8 @@ use crate::geodesy::{
 use crate::gravity::gravitation_ecef_fps2;
 use crate::quaternion::{Dcm, Quaternion};
 use crate::rigid_body::{angular_acceleration, idx as flat_idx};
-use crate::sensors::{accelerometer_fps2, cross, normal_load_factor_g};
+use crate::sensors::{accelerometer_fps2, normal_load_factor_g};
+use crate::vec3::{add, cross, mat_mul, mat_t_vec, mat_vec, sub, transpose};
 
 /// State indices of [`RoundEarth`].
 pub mod idx {
@@ -74,14 +76,6 @@ pub type RoundState = [f64; 15];
 /// Outputs (18).
 pub type RoundOutputs = [f64; 18];
 
-const fn var(name: &'static str, unit: &'static str, description: &'static str) -> VarInfo {
-    VarInfo {
-        name,
-        unit,
-        description,
-    }
-}
-
 /// The state variables.
 pub const STATE_INFO: [VarInfo; 15] = [
     var(
@@ -107,12 +101,12 @@ pub const STATE_INFO: [VarInfo; 15] = [
 
 /// The outputs.
 pub const OUTPUT_INFO: [VarInfo; 18] = [
-    var("an_g", "g", "normal load factor -AZ/g at the c.g."),
-    var("alat_g", "g", "lateral load factor AY/g at the c.g."),
-    var("mach", "1", "Mach number"),
-    var("qbar_psf", "lbf/ft^2", "dynamic pressure"),
-    var("thrust_lbf", "lbf", "engine thrust"),
-    var("an_pilot_g", "g", "normal load factor at the pilot station"),
+    F16_OUT[0],
+    F16_OUT[1],
+    F16_OUT[2],
+    F16_OUT[3],
+    F16_OUT[4],
+    F16_OUT[5],
     var("vt_fps", "ft/s", "airspeed (relative to the local air)"),
     var("alpha_rad", "rad", "angle of attack"),
     var("beta_rad", "rad", "sideslip angle"),
@@ -166,40 +160,6 @@ struct Kinematics {
     c_ned_to_ecef: Dcm,
     omega_e_body: [f64; 3],
     v_air: [f64; 3],
-}
-
-fn mat_vec(m: &Dcm, v: [f64; 3]) -> [f64; 3] {
-    [
-        m[0][0] * v[0] + m[0][1] * v[1] + m[0][2] * v[2],
-        m[1][0] * v[0] + m[1][1] * v[1] + m[1][2] * v[2],
-        m[2][0] * v[0] + m[2][1] * v[1] + m[2][2] * v[2],
-    ]
-}
-
-fn mat_t_vec(m: &Dcm, v: [f64; 3]) -> [f64; 3] {
-    [
-        m[0][0] * v[0] + m[1][0] * v[1] + m[2][0] * v[2],
-        m[0][1] * v[0] + m[1][1] * v[1] + m[2][1] * v[2],
-        m[0][2] * v[0] + m[1][2] * v[1] + m[2][2] * v[2],
-    ]
-}
-
-fn mat_mul(a: &Dcm, b: &Dcm) -> Dcm {
-    let mut m = [[0.0; 3]; 3];
-    for (i, row) in m.iter_mut().enumerate() {
-        for (j, c) in row.iter_mut().enumerate() {
-            *c = (0..3).map(|k| a[i][k] * b[k][j]).sum();
-        }
-    }
-    m
-}
-
-fn sub(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
-    [a[0] - b[0], a[1] - b[1], a[2] - b[2]]
-}
-
-fn add(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
-    [a[0] + b[0], a[1] + b[1], a[2] + b[2]]
 }
 
 /// Rotation about z by `angle`: ECEF → ECI components.
@@ -389,16 +349,6 @@ impl<A: Airframe> RoundEarth<A> {
         let loads = self.airframe.loads(&air, u)?;
         Ok((air, loads))
     }
-}
-
-fn transpose(m: &Dcm) -> Dcm {
-    let mut t = [[0.0; 3]; 3];
-    for (i, row) in m.iter().enumerate() {
-        for (j, v) in row.iter().enumerate() {
-            t[j][i] = *v;
-        }
-    }
-    t
 }
 
 impl<A: Airframe> Aircraft for RoundEarth<A> {

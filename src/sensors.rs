@@ -6,15 +6,7 @@
 //! (the *specific force*), so at **r** it reads
 //! `f(r) = F/m + ω̇ × r + ω × (ω × r)`, F the aerodynamic and propulsive force.
 
-/// Cross product `a × b`.
-#[inline]
-pub fn cross(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
-    [
-        a[1] * b[2] - a[2] * b[1],
-        a[2] * b[0] - a[0] * b[2],
-        a[0] * b[1] - a[1] * b[0],
-    ]
-}
+use crate::vec3::cross;
 
 /// Specific force sensed by an accelerometer at body position `r_ft` (from the c.g.; x
 /// forward, y right, z down), body axes, ft/s².

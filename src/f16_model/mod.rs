@@ -11,7 +11,7 @@ pub mod engine;
 use std::sync::Arc;
 
 use crate::aircraft::{
-    check_finite, check_open_domain, Aircraft, Derivatives, EnvelopeLimit, VarInfo, VarKind,
+    check_finite, check_open_domain, var, Aircraft, Derivatives, EnvelopeLimit, VarInfo, VarKind,
 };
 use crate::airframe::{body_velocity_fps, AirRelative, Airframe, Gust, Loads};
 use crate::atmosphere::{air_data, MAX_ALT_FT};
@@ -59,14 +59,6 @@ pub mod out {
     pub const THRUST: usize = 4;
     /// Normal load factor at the pilot station, g.
     pub const AN_PILOT: usize = 5;
-}
-
-const fn var(name: &'static str, unit: &'static str, description: &'static str) -> VarInfo {
-    VarInfo {
-        name,
-        unit,
-        description,
-    }
 }
 
 /// The F-16 state variables (the book's X(1)..X(13)).

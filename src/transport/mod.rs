@@ -10,7 +10,7 @@ pub mod data;
 use std::sync::Arc;
 
 use crate::aircraft::{
-    check_finite, check_open_domain, Aircraft, Derivatives, EnvelopeLimit, VarInfo, VarKind,
+    check_finite, check_open_domain, var, Aircraft, Derivatives, EnvelopeLimit, VarInfo, VarKind,
 };
 use crate::atmosphere::{air_data, MAX_ALT_FT};
 use crate::error::{DataError, ModelError};
@@ -40,14 +40,6 @@ pub mod idx {
     pub const ALT: usize = 4;
     /// Horizontal range, ft.
     pub const RANGE: usize = 5;
-}
-
-const fn var(name: &'static str, unit: &'static str, description: &'static str) -> VarInfo {
-    VarInfo {
-        name,
-        unit,
-        description,
-    }
 }
 
 /// The transport's state variables (the book's X(1)..X(6)).
