@@ -126,6 +126,14 @@ pub enum FmuError {
         /// Why, and what the modelDescription declares.
         reason: &'static str,
     },
+    /// The controller rejected its inputs or parameters (the state is unchanged).
+    #[error("{function}: autopilot: {source}")]
+    Controller {
+        /// Function.
+        function: &'static str,
+        /// Cause.
+        source: acsim::control::ControlError,
+    },
     /// The rerun recording failed.
     #[error("rerun recording: {0}")]
     Recording(String),

@@ -9,6 +9,8 @@ use std::panic::{catch_unwind, AssertUnwindSafe};
 
 use acsim::{Transport, F16};
 
+use crate::aircraft::Flight;
+use crate::autopilot::Controller;
 use crate::error::FmuError;
 use crate::ffi::*;
 use crate::instance::{Instance, Slave};
@@ -286,8 +288,9 @@ unsafe fn instantiate(
         return fail(format!("fmuGUID {guid:?} matches none of this library's models ({}): the modelDescription.xml and the binary are from different builds", known.join(", ")));
     };
     let slave: Box<dyn Slave> = match model.kind {
-        Kind::F16 => Box::new(Instance::<F16>::new(log)),
-        Kind::Transport => Box::new(Instance::<Transport>::new(log)),
+        Kind::F16 => Box::new(Instance::<Flight<F16>>::new(log)),
+        Kind::Transport => Box::new(Instance::<Flight<Transport>>::new(log)),
+        Kind::Autopilot => Box::new(Instance::<Controller>::new(log)),
     };
     Box::into_raw(Box::new(Component {
         magic: COMPONENT_MAGIC,

@@ -31,6 +31,8 @@ pub enum Kind {
     F16,
     /// The longitudinal transport aircraft.
     Transport,
+    /// The F-16 autopilot (a discrete controller, no aircraft).
+    Autopilot,
 }
 
 /// One FMU model: identity, variable table and generated description.
@@ -48,6 +50,8 @@ pub struct Model {
     pub states: &'static [VarInfo],
     /// The core's controls.
     pub controls: &'static [VarInfo],
+    /// `DefaultExperiment` step size, s.
+    pub step_size_s: f64,
     /// GUID derived from the content.
     pub guid: String,
     /// The complete `modelDescription.xml`.
@@ -62,14 +66,34 @@ impl Model {
         spec: &TableSpec,
         envelope: &[acsim::EnvelopeLimit],
     ) -> Model {
-        let variables = variables::build(spec, envelope);
+        Model::from_table(
+            kind,
+            identifier,
+            description,
+            variables::build(spec, envelope),
+            (spec.states, spec.controls),
+            DEFAULT_STEP_SIZE_S,
+        )
+    }
+
+    /// A model from its variable table; `names` are the core's states and controls (the
+    /// names saved events may refer to).
+    pub fn from_table(
+        kind: Kind,
+        identifier: &'static str,
+        description: &'static str,
+        variables: Vec<Variable>,
+        names: (&'static [VarInfo], &'static [VarInfo]),
+        step_size_s: f64,
+    ) -> Model {
         let mut m = Model {
             kind,
             identifier,
             description,
             variables,
-            states: spec.states,
-            controls: spec.controls,
+            states: names.0,
+            controls: names.1,
+            step_size_s,
             guid: String::new(),
             xml: String::new(),
         };
@@ -125,9 +149,26 @@ pub fn transport() -> &'static Model {
     })
 }
 
+/// The F-16 autopilot model.
+pub fn autopilot() -> &'static Model {
+    static M: OnceLock<Model> = OnceLock::new();
+    M.get_or_init(|| {
+        Model::from_table(
+            Kind::Autopilot,
+            "Autopilot",
+            "Stevens & Lewis-style F-16 autopilot (acsim::autopilot): pitch-rate CAS with altitude hold, \
+             heading/bank hold with yaw damper, auto-throttle; discrete, sampled every sample_time_s, \
+             direct feedthrough from the measurements and commands to the throttle and surface commands",
+            variables::autopilot_table(),
+            (&[], &[]),
+            0.02,
+        )
+    })
+}
+
 /// All models, for GUID lookup in `fmi2Instantiate`.
-pub fn all() -> [&'static Model; 2] {
-    [f16(), transport()]
+pub fn all() -> [&'static Model; 3] {
+    [f16(), transport(), autopilot()]
 }
 
 /// FNV-1a, 128 bit, formatted as a registry-style GUID.
@@ -210,7 +251,7 @@ fn render(m: &Model) -> String {
         w,
         r#"  <DefaultExperiment startTime="0" stopTime="{}" stepSize="{}"/>"#,
         num(DEFAULT_STOP_TIME_S),
-        num(DEFAULT_STEP_SIZE_S)
+        num(m.step_size_s)
     );
     let _ = writeln!(w, "  <ModelVariables>");
     for (i, v) in m.variables.iter().enumerate() {
@@ -281,11 +322,11 @@ fn render(m: &Model) -> String {
     let input_index = |c: usize| {
         m.variables
             .iter()
-            .position(|v| {
-                v.binding == variables::Binding::Control(c) && v.causality == Causality::Input
-            })
-            .map(|i| i + 1)
-            .expect("every control has an input")
+            .enumerate()
+            .filter(|(_, v)| v.causality == Causality::Input)
+            .nth(c)
+            .map(|(i, _)| i + 1)
+            .expect("dependencies name inputs")
     };
     for (i, v) in m.variables.iter().enumerate() {
         if v.causality == Causality::Output {
@@ -347,5 +388,6 @@ mod tests {
             }
         }
         assert_ne!(f16().guid, transport().guid);
+        assert_ne!(f16().guid, autopilot().guid);
     }
 }

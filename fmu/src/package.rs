@@ -6,7 +6,7 @@
 use std::io;
 use std::path::Path;
 
-use crate::model_description::Model;
+use crate::model_description::{Kind, Model};
 use crate::serialize::crc32;
 use crate::variables::{Causality, Start};
 
@@ -84,6 +84,21 @@ fn esc(s: &str) -> String {
         .replace('>', "&gt;")
 }
 
+const AIRCRAFT_ABOUT: &str =
+    "Values are in the book's units (declared in modelDescription.xml with their SI \
+    factors); angles in rad are displayed in degrees. With <code>initial.trim_at_start</code> \
+    on (the default) the aircraft is trimmed wings-level at the initial condition during \
+    initialization; inputs the master has not set take the trimmed controls, which are \
+    also output as <code>trim.*</code>. The flight ends (fmi2DoStep returns fmi2Discard, \
+    fmi2Terminated is true, fmi2LastSuccessfulTime the end time) on ground contact and, if \
+    <code>solver.stop_on_envelope_exit</code> is on, on leaving the data envelope.";
+
+const AUTOPILOT_ABOUT: &str = "A discrete controller sampled every <code>sample_time_s</code>. \
+    At a communication point the outputs are computed from the controller state and the inputs \
+    as set now (direct feedthrough); fmi2DoStep advances a whole number of samples holding the \
+    inputs. The feed-forward is the F-16 trimmed wings-level at <code>trim.*</code>; inputs the \
+    master has not set take the trimmed values (measurements) and the trim condition (commands).";
+
 /// `documentation/index.html`: the variable table.
 pub fn documentation(m: &Model) -> String {
     let mut rows = String::new();
@@ -109,16 +124,13 @@ pub fn documentation(m: &Model) -> String {
             esc(&v.description)
         );
     }
+    let about = match m.kind {
+        Kind::Autopilot => AUTOPILOT_ABOUT,
+        Kind::F16 | Kind::Transport => AIRCRAFT_ABOUT,
+    };
     format!(
         "<!DOCTYPE html>\n<html><head><meta charset=\"utf-8\"><title>{id}</title></head><body>\n\
-         <h1>{id} — acsim FMI 2.0 Co-Simulation FMU</h1>\n<p>{desc}</p>\n\
-         <p>Values are in the book's units (declared in modelDescription.xml with their SI \
-         factors); angles in rad are displayed in degrees. With <code>initial.trim_at_start</code> \
-         on (the default) the aircraft is trimmed wings-level at the initial condition during \
-         initialization; inputs the master has not set take the trimmed controls, which are \
-         also output as <code>trim.*</code>. The flight ends (fmi2DoStep returns fmi2Discard, \
-         fmi2Terminated is true, fmi2LastSuccessfulTime the end time) on ground contact and, if \
-         <code>solver.stop_on_envelope_exit</code> is on, on leaving the data envelope.</p>\n\
+         <h1>{id} — acsim FMI 2.0 Co-Simulation FMU</h1>\n<p>{desc}</p>\n<p>{about}</p>\n\
          <p>GUID {guid}</p>\n<table border=\"1\">\n<tr><th>vr</th><th>name</th><th>causality</th>\
          <th>unit</th><th>start</th><th>description</th></tr>\n{rows}</table>\n</body></html>\n",
         id = m.identifier,

@@ -21,7 +21,9 @@ use crate::state_machine::State;
 /// Magic bytes at the start of a serialized state.
 pub const MAGIC: [u8; 8] = *b"ACSIMFMU";
 /// Version of the byte format.
-pub const FORMAT_VERSION: u32 = 1;
+/// Version 2 added the actuator positions (`surfaces`) and the turbulence generator's words;
+/// a version-1 state is refused with [`SerializeError::Version`].
+pub const FORMAT_VERSION: u32 = 2;
 
 /// The value of one variable in the instance's store.
 #[derive(Debug, Clone, PartialEq)]
@@ -37,7 +39,7 @@ pub enum Value {
 }
 
 /// Everything an instance needs to continue from a saved point: its machine state, the
-/// values of its parameters and inputs, the trimmed controls and the simulation's snapshot.
+/// values of its parameters and inputs, and the model's numeric image.
 #[derive(Debug, Clone, PartialEq)]
 pub struct SavedState {
     /// GUID of the model it belongs to.
@@ -46,12 +48,24 @@ pub struct SavedState {
     pub machine: State,
     /// Parameter and input values, by value reference (outputs: `None`).
     pub store: Vec<Option<Value>>,
-    /// The trimmed controls.
+    /// The model's evolving data.
+    pub image: Image,
+}
+
+/// The numeric image of a running model. An aircraft fills every field from its
+/// simulation's snapshot; a discrete controller uses `state` (its states), `trim` (its
+/// feed-forward), `t0_s`, `base_steps` (samples taken) and `last_dt_s` (its sample time) and
+/// leaves the rest empty.
+#[derive(Debug, Clone, PartialEq, Default)]
+pub struct Image {
+    /// The trimmed controls (aircraft) or the feed-forward (controller).
     pub trim: Vec<f64>,
-    /// The simulation's state vector.
+    /// The state vector.
     pub state: Vec<f64>,
-    /// Its controls.
+    /// The controls (commands).
     pub controls: Vec<f64>,
+    /// The control positions the aircraft sees (actuator states).
+    pub surfaces: Vec<f64>,
     /// Start time, s.
     pub t0_s: f64,
     /// Time base, s.
@@ -68,6 +82,8 @@ pub struct SavedState {
     pub rk45_h_s: f64,
     /// Events so far.
     pub events: Vec<Event>,
+    /// The turbulence generator's state words, if turbulence is on.
+    pub turbulence_words: Option<Vec<u64>>,
 }
 
 /// Why bytes could not be decoded (or a state not encoded).
@@ -351,24 +367,34 @@ impl SavedState {
                 }
             }
         }
-        p.f64s(&self.trim);
-        p.f64s(&self.state);
-        p.f64s(&self.controls);
-        p.f64(self.t0_s);
-        p.f64(self.base_t_s);
-        p.u64(self.base_steps);
-        p.f64(self.last_dt_s);
-        p.u64(self.outside_mask);
-        p.f64(self.rk45_h_s);
-        match &self.end {
+        let m = &self.image;
+        p.f64s(&m.trim);
+        p.f64s(&m.state);
+        p.f64s(&m.controls);
+        p.f64s(&m.surfaces);
+        p.f64(m.t0_s);
+        p.f64(m.base_t_s);
+        p.u64(m.base_steps);
+        p.f64(m.last_dt_s);
+        p.u64(m.outside_mask);
+        p.f64(m.rk45_h_s);
+        match &m.turbulence_words {
+            None => p.u8(0),
+            Some(w) => {
+                p.u8(1);
+                p.u32(w.len() as u32);
+                w.iter().for_each(|x| p.u64(*x));
+            }
+        }
+        match &m.end {
             None => p.u8(0),
             Some(e) => {
                 p.u8(1);
                 p.event(e)?;
             }
         }
-        p.u32(self.events.len() as u32);
-        for e in &self.events {
+        p.u32(m.events.len() as u32);
+        for e in &m.events {
             p.event(e)?;
         }
         let mut out = Writer(Vec::with_capacity(p.0.len() + 24));
@@ -447,8 +473,22 @@ impl SavedState {
         let trim = r.f64s()?;
         let state = r.f64s()?;
         let controls = r.f64s()?;
+        let surfaces = r.f64s()?;
         let (t0_s, base_t_s, base_steps, last_dt_s, outside_mask, rk45_h_s) =
             (r.f64()?, r.f64()?, r.u64()?, r.f64()?, r.u64()?, r.f64()?);
+        let turbulence_words = match r.u8()? {
+            0 => None,
+            1 => {
+                let n = r.len(8)?;
+                Some((0..n).map(|_| r.u64()).collect::<Result<Vec<_>, _>>()?)
+            }
+            f => {
+                return Err(SerializeError::Invalid {
+                    field: "turbulence flag",
+                    problem: format!("{f}"),
+                })
+            }
+        };
         let end = match r.u8()? {
             0 => None,
             1 => Some(r.event(name_of)?),
@@ -473,17 +513,21 @@ impl SavedState {
             guid: g,
             machine,
             store,
-            trim,
-            state,
-            controls,
-            t0_s,
-            base_t_s,
-            base_steps,
-            last_dt_s,
-            outside_mask,
-            end,
-            rk45_h_s,
-            events,
+            image: Image {
+                trim,
+                state,
+                controls,
+                surfaces,
+                t0_s,
+                base_t_s,
+                base_steps,
+                last_dt_s,
+                outside_mask,
+                end,
+                rk45_h_s,
+                events,
+                turbulence_words,
+            },
         })
     }
 }
@@ -503,33 +547,51 @@ mod tests {
                 Some(Value::Boolean(true)),
                 Some(Value::String("a%s".into())),
             ],
-            trim: vec![0.1, -2.0],
-            state: vec![500.0, 0.03],
-            controls: vec![0.1, -2.0],
-            t0_s: 0.0,
-            base_t_s: 1.0,
-            base_steps: 7,
-            last_dt_s: 0.01,
-            outside_mask: 2,
-            end: Some(Event {
-                t_s: 2.0,
-                kind: EventKind::GroundContact { alt_ft: -1.0 },
-            }),
-            rk45_h_s: 0.01,
-            events: vec![Event {
-                t_s: 1.5,
-                kind: EventKind::EnvelopeExit {
-                    name: "alpha_rad",
-                    value: 1.0,
-                    min: -0.1,
-                    max: 0.7,
-                },
-            }],
+            image: Image {
+                trim: vec![0.1, -2.0],
+                state: vec![500.0, 0.03],
+                controls: vec![0.1, -2.0],
+                surfaces: vec![0.1, -1.5],
+                turbulence_words: Some(vec![7, u64::MAX, 0]),
+                t0_s: 0.0,
+                base_t_s: 1.0,
+                base_steps: 7,
+                last_dt_s: 0.01,
+                outside_mask: 2,
+                end: Some(Event {
+                    t_s: 2.0,
+                    kind: EventKind::GroundContact { alt_ft: -1.0 },
+                }),
+                rk45_h_s: 0.01,
+                events: vec![Event {
+                    t_s: 1.5,
+                    kind: EventKind::EnvelopeExit {
+                        name: "alpha_rad",
+                        value: 1.0,
+                        min: -0.1,
+                        max: 0.7,
+                    },
+                }],
+            },
         }
     }
 
     fn names(s: &str) -> Option<&'static str> {
         ["alpha_rad"].into_iter().find(|n| *n == s)
+    }
+
+    #[test]
+    fn a_version_1_state_is_refused_with_a_typed_error() {
+        let mut b = sample().to_bytes().unwrap();
+        b[8..12].copy_from_slice(&1u32.to_le_bytes());
+        let n = b.len();
+        let crc = crc32(&b[..n - 4]);
+        b[n - 4..].copy_from_slice(&crc.to_le_bytes());
+        let e = SavedState::from_bytes(&b, "{g}", &names).unwrap_err();
+        assert_eq!(e, SerializeError::Version { found: 1 });
+        assert!(e
+            .to_string()
+            .contains("format version 1, this FMU reads version 2"));
     }
 
     #[test]

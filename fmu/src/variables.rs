@@ -92,6 +92,28 @@ pub enum Param {
     GroundAlt,
     /// rerun recording path (empty: off).
     RecordingPath,
+    /// Fly with the aircraft's servo actuators (the inputs become commands).
+    Actuators,
+    /// Dryden turbulence severity: 0 none, 1 light, 2 moderate, 3 severe.
+    TurbulenceSeverity,
+    /// Seed of the turbulence generator.
+    TurbulenceSeed,
+    /// Controller sample time, s.
+    SampleTime,
+    /// Real autopilot gain `i` of [`crate::autopilot::GAINS`].
+    Gain(usize),
+    /// Autopilot: schedule the surface gains with dynamic pressure.
+    ScheduleQbar,
+    /// Autopilot: back-calculation anti-windup.
+    AntiWindup,
+    /// Autopilot trim (feed-forward) condition: true airspeed, ft/s.
+    TrimVt,
+    /// Autopilot trim condition: altitude, ft.
+    TrimAlt,
+    /// Autopilot trim condition: c.g., fraction of c̄.
+    TrimXcg,
+    /// Autopilot trim condition: heading, rad.
+    TrimHeading,
 }
 
 /// What a variable reads or writes.
@@ -111,6 +133,15 @@ pub enum Binding {
     Output(usize),
     /// Trimmed control `i` (the start value of control `i` when trimming).
     TrimControl(usize),
+    /// Control position `i` the aircraft sees (the actuator's state; the control itself
+    /// without actuators).
+    Surface(usize),
+    /// Autopilot input `i` of [`crate::autopilot::INPUTS`] (measurements, then commands).
+    ApInput(usize),
+    /// Autopilot output `i` of [`crate::autopilot::OUTPUTS`] (throttle and surface commands).
+    ApOutput(usize),
+    /// Autopilot state `i` (`AutopilotState::NAMES` order).
+    ApState(usize),
 }
 
 /// One row of the table.
@@ -138,7 +169,8 @@ pub struct Variable {
     pub description: String,
     /// What it is bound to.
     pub binding: Binding,
-    /// Indices of the control inputs an output depends on directly (feedthrough).
+    /// The inputs an output depends on directly (feedthrough), as indices among the
+    /// model's input variables in table order (for an aircraft: the control indices).
     pub depends_on: Vec<usize>,
 }
 
@@ -171,7 +203,7 @@ pub struct Unit {
 const DEG_PER_RAD: f64 = 180.0 / core::f64::consts::PI;
 
 /// The units of the core's variables (the book's), with their SI base-unit factors.
-pub const UNITS: [Unit; 11] = [
+pub const UNITS: [Unit; 16] = [
     Unit {
         name: "ft",
         exponents: [0, 1, 0, 0],
@@ -199,6 +231,12 @@ pub const UNITS: [Unit; 11] = [
     Unit {
         name: "deg",
         exponents: [0, 0, 0, 1],
+        factor: 1.0 / DEG_PER_RAD,
+        display: None,
+    },
+    Unit {
+        name: "deg/s",
+        exponents: [0, 0, -1, 1],
         factor: 1.0 / DEG_PER_RAD,
         display: None,
     },
@@ -239,6 +277,30 @@ pub const UNITS: [Unit; 11] = [
         factor: 1.0,
         display: None,
     },
+    Unit {
+        name: "1/s",
+        exponents: [0, 0, -1, 0],
+        factor: 1.0,
+        display: None,
+    },
+    Unit {
+        name: "1/s^2",
+        exponents: [0, 0, -2, 0],
+        factor: 1.0,
+        display: None,
+    },
+    Unit {
+        name: "s/ft",
+        exponents: [0, -1, 1, 0],
+        factor: 1.0 / 0.3048,
+        display: None,
+    },
+    Unit {
+        name: "1/ft",
+        exponents: [0, -1, 0, 0],
+        factor: 1.0 / 0.3048,
+        display: None,
+    },
 ];
 
 /// The unit definition named `name`.
@@ -264,8 +326,47 @@ pub struct TableSpec {
     pub feedthrough: &'static [&'static [usize]],
 }
 
+/// A variable table under construction: value references are the row index.
+#[derive(Debug, Default)]
+pub struct Table(pub Vec<Variable>);
+
+impl Table {
+    /// Append a row.
+    #[allow(clippy::too_many_arguments)]
+    pub fn push(
+        &mut self,
+        name: String,
+        causality: Causality,
+        variability: Variability,
+        ty: VarType,
+        unit: Option<&'static str>,
+        start: Start,
+        min: Option<f64>,
+        max: Option<f64>,
+        description: String,
+        binding: Binding,
+        depends_on: Vec<usize>,
+    ) {
+        let vr = self.0.len() as u32;
+        self.0.push(Variable {
+            name,
+            vr,
+            causality,
+            variability,
+            ty,
+            unit,
+            start,
+            min,
+            max,
+            description,
+            binding,
+            depends_on,
+        });
+    }
+}
+
 /// Name, type, unit, min, max and description of a parameter.
-type ParamRow = (
+pub(crate) type ParamRow = (
     String,
     VarType,
     Option<&'static str>,
@@ -274,7 +375,7 @@ type ParamRow = (
     &'static str,
 );
 
-fn param_row(p: Param) -> ParamRow {
+pub(crate) fn param_row(p: Param) -> ParamRow {
     use Param::*;
     let r = VarType::Real;
     match p {
@@ -293,28 +394,40 @@ fn param_row(p: Param) -> ParamRow {
         StopOnEnvelopeExit => ("solver.stop_on_envelope_exit".into(), VarType::Boolean, None, None, None, "end the flight (fmi2Discard, terminated) when the aircraft leaves the data envelope"),
         GroundAlt => ("solver.ground_alt_ft".into(), r, Some("ft"), None, None, "ground elevation: the flight ends (fmi2Discard, terminated) when the altitude falls below it"),
         RecordingPath => ("recording.path".into(), VarType::String, None, None, None, "rerun recording (.rrd) written at each communication point; empty = off"),
+        Actuators => ("aircraft.actuators".into(), VarType::Boolean, None, None, None, "fly with the servo actuators (F-16: first-order lag 1/20.2 s; elevator +-25 deg, 60 deg/s; aileron +-21.5 deg, 80 deg/s; rudder +-30 deg, 120 deg/s; throttle direct): the inputs are then commands and surface.* the positions the aircraft sees"),
+        TurbulenceSeverity => ("turbulence.severity".into(), VarType::Integer, None, Some(0.0), Some(3.0), "Dryden turbulence (MIL-F-8785C): 0 = none, 1 = light, 2 = moderate, 3 = severe; gusts advance once per internal step, seeded and deterministic, carried in saved states"),
+        TurbulenceSeed => ("turbulence.seed".into(), VarType::Integer, None, None, None, "seed of the turbulence generator (the same seed gives the same gusts)"),
+        SampleTime => ("sample_time_s".into(), r, Some("s"), Some(0.0), None, "controller sample time; fmi2DoStep must advance a whole number of samples"),
+        Gain(i) => {
+            let g = &crate::autopilot::GAINS[i];
+            (format!("gain.{}", g.name), r, g.unit, None, None, g.description)
+        }
+        ScheduleQbar => ("gain.schedule_qbar".into(), VarType::Boolean, None, None, None, "scale the surface-loop gains by qbar_ref_psf / qbar (clamped to 0.4..2.5)"),
+        AntiWindup => ("gain.anti_windup".into(), VarType::Boolean, None, None, None, "back-calculation anti-windup on the integrators"),
+        TrimVt => ("trim.vt_fps".into(), r, Some("ft/s"), Some(0.0), None, "feed-forward: the F-16 is trimmed wings-level at this airspeed during initialization; its controls and alpha are the feed-forward"),
+        TrimAlt => ("trim.alt_ft".into(), r, Some("ft"), None, None, "feed-forward trim altitude"),
+        TrimXcg => ("trim.xcg".into(), r, None, Some(0.0), Some(1.0), "feed-forward trim c.g. position, fraction of the mean aerodynamic chord"),
+        TrimHeading => ("trim.heading_rad".into(), r, Some("rad"), None, None, "feed-forward trim heading (the trim does not depend on it; it sets the default heading command)"),
     }
 }
 
 /// Build the table for an aircraft whose data envelope is `envelope` (quoted in the
 /// inputs' descriptions).
 pub fn build(spec: &TableSpec, envelope: &[EnvelopeLimit]) -> Vec<Variable> {
-    let mut v: Vec<Variable> = Vec::new();
-    let mut push = |name: String,
+    let mut t = Table::default();
+    let mut push = |name,
                     causality,
                     variability,
                     ty,
-                    unit: Option<&'static str>,
+                    unit,
                     start,
                     min,
                     max,
-                    description: String,
+                    description,
                     binding,
-                    depends_on: Vec<usize>| {
-        let vr = v.len() as u32;
-        v.push(Variable {
+                    depends_on| {
+        t.push(
             name,
-            vr,
             causality,
             variability,
             ty,
@@ -325,7 +438,7 @@ pub fn build(spec: &TableSpec, envelope: &[EnvelopeLimit]) -> Vec<Variable> {
             description,
             binding,
             depends_on,
-        });
+        )
     };
     let unit_of = |info: &VarInfo| Some(info.unit).filter(|u| *u != "1");
     for (i, c) in spec.controls.iter().enumerate() {
@@ -447,7 +560,46 @@ pub fn build(spec: &TableSpec, envelope: &[EnvelopeLimit]) -> Vec<Variable> {
             format!("trimmed {} (the start value when trim_at_start is on; equals the input's start value otherwise)", c.description),
             Binding::TrimControl(i), vec![]);
     }
-    v
+    for (i, c) in spec.controls.iter().enumerate() {
+        push(
+            format!("surface.{}", c.name),
+            Causality::Output,
+            Variability::Continuous,
+            VarType::Real,
+            unit_of(c),
+            Start::None,
+            None,
+            None,
+            format!(
+                "{} as the aircraft sees it: the actuator's position when aircraft.actuators \
+                 is on, else the input itself",
+                c.description
+            ),
+            Binding::Surface(i),
+            vec![i],
+        );
+    }
+    t.0
+}
+
+/// The parameter rows.
+pub fn push_params(t: &mut Table, params: &[(Param, Start)]) {
+    for &(p, start) in params {
+        let (name, ty, unit, min, max, desc) = param_row(p);
+        t.push(
+            name,
+            Causality::Parameter,
+            Variability::Fixed,
+            ty,
+            unit,
+            start,
+            min,
+            max,
+            desc.into(),
+            Binding::Param(p),
+            vec![],
+        );
+    }
 }
 
 /// The F-16's table spec.
@@ -476,10 +628,15 @@ pub fn f16_spec() -> TableSpec {
                 Start::Real(acsim::simulation::DEFAULT_GROUND_ALT_FT),
             ),
             (Param::RecordingPath, Start::String("")),
+            (Param::Actuators, Start::Boolean(false)),
+            (Param::TurbulenceSeverity, Start::Integer(0)),
+            (Param::TurbulenceSeed, Start::Integer(1)),
         ],
         // AN: the elevator enters CZ; ALAT: aileron and rudder enter CY; Mach, q̄ and thrust
-        // depend on states only (tests/direct.rs checks this numerically).
-        feedthrough: &[&[1], &[2, 3], &[], &[], &[]],
+        // depend on states only; AN at the pilot: CZ and the pitch acceleration (CM) from the
+        // elevator (tests/direct.rs checks this numerically, without actuators: with them no
+        // output feeds through).
+        feedthrough: &[&[1], &[2, 3], &[], &[], &[], &[1]],
     }
 }
 
@@ -511,4 +668,85 @@ pub fn transport_spec() -> TableSpec {
         // Thrust = f(VT)·throttle: direct feedthrough.
         feedthrough: &[&[], &[], &[0], &[]],
     }
+}
+
+/// The autopilot's table: the measurement and command inputs, the parameters (sample time,
+/// gains, feed-forward trim condition), the throttle and surface commands (direct
+/// feedthrough) and the controller's states.
+pub fn autopilot_table() -> Vec<Variable> {
+    use crate::autopilot::{default_gain, output_dependencies, GAINS, INPUTS, OUTPUTS};
+    let mut t = Table::default();
+    let starts = [
+        600.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 10_000.0, 1.0, 10_000.0, 0.0, 600.0,
+    ];
+    for (i, inp) in INPUTS.iter().enumerate() {
+        t.push(
+            inp.name.into(),
+            Causality::Input,
+            Variability::Continuous,
+            VarType::Real,
+            inp.unit,
+            Start::Real(starts[i]),
+            None,
+            None,
+            format!(
+                "{}; sampled at the communication points. Not set by the master: {}",
+                inp.description,
+                if i < crate::autopilot::FIRST_COMMAND {
+                    "the trimmed F-16's value"
+                } else {
+                    "the trim condition (hold it)"
+                }
+            ),
+            Binding::ApInput(i),
+            vec![],
+        );
+    }
+    let mut params: Vec<(Param, Start)> = vec![
+        (Param::SampleTime, Start::Real(0.02)),
+        (Param::TrimVt, Start::Real(600.0)),
+        (Param::TrimAlt, Start::Real(10_000.0)),
+        (Param::TrimXcg, Start::Real(0.3)),
+        (Param::TrimHeading, Start::Real(0.0)),
+    ];
+    params.extend((0..GAINS.len()).map(|i| (Param::Gain(i), Start::Real(default_gain(i)))));
+    params.push((Param::ScheduleQbar, Start::Boolean(true)));
+    params.push((Param::AntiWindup, Start::Boolean(true)));
+    push_params(&mut t, &params);
+    for (i, o) in OUTPUTS.iter().enumerate() {
+        t.push(
+            o.name.into(),
+            Causality::Output,
+            Variability::Discrete,
+            VarType::Real,
+            o.unit,
+            Start::None,
+            None,
+            None,
+            format!(
+                "{}: computed from the controller state and the inputs as set now (direct \
+                 feedthrough), held between samples",
+                o.description
+            ),
+            Binding::ApOutput(i),
+            output_dependencies(i),
+        );
+    }
+    let units = [Some("ft/s"), Some("deg"), None, Some("deg/s")];
+    for (i, name) in acsim::autopilot::AutopilotState::NAMES.iter().enumerate() {
+        t.push(
+            format!("controller.{name}"),
+            Causality::Output,
+            Variability::Discrete,
+            VarType::Real,
+            units[i],
+            Start::None,
+            None,
+            None,
+            "controller state at the current sample (integrators, washout)".into(),
+            Binding::ApState(i),
+            vec![],
+        );
+    }
+    t.0
 }

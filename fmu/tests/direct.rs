@@ -76,7 +76,8 @@ fn trimmed_flight_with_an_input_signal_equals_the_core_bit_for_bit() {
             "output.alat_g",
             "output.mach",
             "output.qbar_psf",
-            "output.thrust_lbf"
+            "output.thrust_lbf",
+            "output.an_pilot_g"
         ]),
         d.outputs.to_vec()
     );
