@@ -1,15 +1,20 @@
 //! The F-16 autopilot (`acsim::autopilot`) as an FMU model: a discrete controller sampled
-//! every `sample_time_s`, with direct feedthrough.
+//! every `sample_time_s`, computed in `fmi2DoStep` (no direct feedthrough).
 //!
 //! # Semantics (exact)
 //!
-//! The controller's state `s_k` lives at the sample times `t_k = t0 + k·dt`. At a
-//! communication point `t_k` the outputs are `y_k = f(s_k, u)` for the inputs `u` as set now
-//! (direct feedthrough: set the inputs, then read the outputs); `fmi2DoStep(t_k, n·dt)`
-//! advances `n` samples, `s_{k+1} = g(s_k, u)`, holding the inputs. A step that is not a
-//! whole number of samples is an error. This is the sampled-data loop of the core's
-//! closed-loop reference (`acsim::autopilot::closed_loop`): the aircraft flies `y_k` over
-//! `[t_k, t_{k+1})`.
+//! The controller's state `s_k` lives at the sample times `t_k = t0 + k·dt`.
+//! `fmi2DoStep(t_k, dt)` samples the inputs `u_k` as set at `t_k` and computes
+//! `(y_k, s_{k+1}) = step(s_k, u_k)`; the outputs are `y_k` from `t_{k+1}` until the next
+//! step (one sample of computational delay, as in a digital flight computer). Before the
+//! first step the outputs are the trim feed-forward. A step of `n·dt` runs `n` samples with
+//! the inputs held and outputs the last `y`; a step that is not a whole number of samples is
+//! an error.
+//!
+//! Because no output depends on an input at the same instant, any master that exchanges
+//! values at the communication points — Jacobi (fmpy's container FMU) or Gauss-Seidel —
+//! computes the same loop, whatever the order of its connections. The core's
+//! `acsim::autopilot::closed_loop` flies exactly this loop.
 //!
 //! # Initialization
 //!
@@ -253,16 +258,18 @@ pub const OUTPUTS: [InputInfo; 4] = [
     ),
 ];
 
-/// Per output: the inputs it depends on directly (throttle: the airspeed loop only).
-pub fn output_dependencies(i: usize) -> Vec<usize> {
-    match i {
-        0 => vec![0, 13],
-        _ => (0..INPUTS.len()).collect(),
-    }
-}
-
 fn outputs_array(o: &AutopilotOutputs) -> [f64; 4] {
     [o.throttle, o.elevator_deg, o.aileron_deg, o.rudder_deg]
+}
+
+/// The outputs before the first sample: the trim feed-forward.
+pub fn feed_forward_outputs(ff: &TrimFeedForward) -> AutopilotOutputs {
+    AutopilotOutputs {
+        throttle: ff.throttle,
+        elevator_deg: ff.elevator_deg,
+        aileron_deg: ff.aileron_deg,
+        rudder_deg: ff.rudder_deg,
+    }
 }
 
 /// The gains the parameters select.
@@ -282,9 +289,9 @@ pub struct Controller {
     ap: Autopilot,
     input_vr: [usize; 14],
     state: AutopilotState,
+    outputs: AutopilotOutputs,
     t0_s: f64,
     samples: u64,
-    cache: Option<AutopilotOutputs>,
 }
 
 fn input_vrs() -> [usize; 14] {
@@ -315,6 +322,11 @@ impl Controller {
         &self.state
     }
 
+    /// The outputs held since the last sample.
+    pub fn outputs(&self) -> &AutopilotOutputs {
+        &self.outputs
+    }
+
     fn inputs(&self, p: &Params) -> AutopilotInputs {
         let u: [f64; 14] = core::array::from_fn(|i| p.real_at(self.input_vr[i]));
         AutopilotInputs {
@@ -333,21 +345,6 @@ impl Controller {
             heading_cmd_deg: u[12],
             vt_cmd_fps: u[13],
         }
-    }
-
-    fn outputs(
-        &mut self,
-        p: &Params,
-        function: &'static str,
-    ) -> Result<AutopilotOutputs, FmuError> {
-        if self.cache.is_none() {
-            let (o, _) = self
-                .ap
-                .step(&self.state, &self.inputs(p))
-                .map_err(|e| controller_err(function, e))?;
-            self.cache = Some(o);
-        }
-        Ok(self.cache.expect("just computed"))
     }
 }
 
@@ -375,12 +372,9 @@ impl FmuModel for Controller {
         };
         let tp = acsim::trim(&f16, &target, &TrimOptions::default())
             .map_err(|e| init(format!("trim for the feed-forward failed: {e}")))?;
-        let ap = Autopilot::new(
-            p.real(Param::SampleTime),
-            gains(&p),
-            TrimFeedForward::from_trim(&tp),
-        )
-        .map_err(|e| init(e.to_string()))?;
+        let ff = TrimFeedForward::from_trim(&tp);
+        let ap = Autopilot::new(p.real(Param::SampleTime), gains(&p), ff)
+            .map_err(|e| init(e.to_string()))?;
         let an_g = f16
             .derivatives(&tp.state, &tp.controls)
             .map_err(|e| init(e.to_string()))?
@@ -419,14 +413,14 @@ impl FmuModel for Controller {
             ap,
             input_vr,
             state: AutopilotState::default(),
+            outputs: feed_forward_outputs(&ff),
             t0_s: start_time_s,
             samples: 0,
-            cache: None,
         })
     }
 
-    fn start(&mut self, p: &Params, _log: &Logger) -> Result<String, FmuError> {
-        let o = self.outputs(p, "fmi2ExitInitializationMode")?;
+    fn start(&mut self, _p: &Params, _log: &Logger) -> Result<String, FmuError> {
+        let o = self.outputs;
         Ok(format!(
             "autopilot initialized at t = {} s, sample time {} s; commands = [{}, {}, {}, {}]",
             self.t0_s, self.ap.dt_s, o.throttle, o.elevator_deg, o.aileron_deg, o.rudder_deg
@@ -443,13 +437,13 @@ impl FmuModel for Controller {
         _changed: &[u32],
         _f: &'static str,
     ) -> Result<(), FmuError> {
-        self.cache = None;
+        // Inputs are sampled in the next fmi2DoStep.
         Ok(())
     }
 
-    fn output(&mut self, v: &Variable, p: &Params) -> Result<f64, FmuError> {
+    fn output(&mut self, v: &Variable, _p: &Params) -> Result<f64, FmuError> {
         Ok(match v.binding {
-            Binding::ApOutput(i) => outputs_array(&self.outputs(p, "fmi2GetReal")?)[i],
+            Binding::ApOutput(i) => outputs_array(&self.outputs)[i],
             Binding::ApState(i) => self.state.to_array()[i],
             _ => f64::NAN,
         })
@@ -473,13 +467,13 @@ impl FmuModel for Controller {
             });
         }
         let u = self.inputs(p);
-        let mut s = self.state;
+        let (mut y, mut s) = (self.outputs, self.state);
         for _ in 0..n as u64 {
-            s = self.ap.step(&s, &u).map_err(|e| controller_err(F, e))?.1;
+            (y, s) = self.ap.step(&s, &u).map_err(|e| controller_err(F, e))?;
         }
         self.state = s;
+        self.outputs = y;
         self.samples += n as u64;
-        self.cache = None;
         Ok(Stepped::Running)
     }
 
@@ -494,6 +488,7 @@ impl FmuModel for Controller {
                 ff.alpha_rad,
             ],
             state: self.state.to_array().to_vec(),
+            controls: outputs_array(&self.outputs).to_vec(),
             t0_s: self.t0_s,
             base_t_s: self.t0_s,
             base_steps: self.samples,
@@ -515,7 +510,13 @@ impl FmuModel for Controller {
                 AutopilotState::LEN
             )
         })?;
-        if let Some(x) = ff.iter().chain(&st).find(|x| !x.is_finite()) {
+        let y: [f64; 4] = image.controls.as_slice().try_into().map_err(|_| {
+            format!(
+                "controller outputs have {} values, not 4",
+                image.controls.len()
+            )
+        })?;
+        if let Some(x) = ff.iter().chain(&st).chain(&y).find(|x| !x.is_finite()) {
             return Err(format!("non-finite value {x} in the controller state"));
         }
         let ap = Autopilot::new(
@@ -534,9 +535,14 @@ impl FmuModel for Controller {
             ap,
             input_vr: input_vrs(),
             state: AutopilotState::from_array(st),
+            outputs: AutopilotOutputs {
+                throttle: y[0],
+                elevator_deg: y[1],
+                aileron_deg: y[2],
+                rudder_deg: y[3],
+            },
             t0_s: image.t0_s,
             samples: image.base_steps,
-            cache: None,
         })
     }
 

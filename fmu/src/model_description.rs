@@ -157,8 +157,8 @@ pub fn autopilot() -> &'static Model {
             Kind::Autopilot,
             "Autopilot",
             "Stevens & Lewis-style F-16 autopilot (acsim::autopilot): pitch-rate CAS with altitude hold, \
-             heading/bank hold with yaw damper, auto-throttle; discrete, sampled every sample_time_s, \
-             direct feedthrough from the measurements and commands to the throttle and surface commands",
+             heading/bank hold with yaw damper, auto-throttle; discrete, sampled every sample_time_s in \
+             fmi2DoStep, its throttle and surface commands output one sample later",
             variables::autopilot_table(),
             (&[], &[]),
             0.02,

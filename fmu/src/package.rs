@@ -94,9 +94,9 @@ const AIRCRAFT_ABOUT: &str =
     <code>solver.stop_on_envelope_exit</code> is on, on leaving the data envelope.";
 
 const AUTOPILOT_ABOUT: &str = "A discrete controller sampled every <code>sample_time_s</code>. \
-    At a communication point the outputs are computed from the controller state and the inputs \
-    as set now (direct feedthrough); fmi2DoStep advances a whole number of samples holding the \
-    inputs. The feed-forward is the F-16 trimmed wings-level at <code>trim.*</code>; inputs the \
+    fmi2DoStep(t_k, dt) samples the inputs as set at t_k and computes the commands, which are \
+    output from t_k+1 (one sample of computational delay, no direct feedthrough; before the \
+    first step the outputs are the trim feed-forward); a step of n samples holds the inputs. The feed-forward is the F-16 trimmed wings-level at <code>trim.*</code>; inputs the \
     master has not set take the trimmed values (measurements) and the trim condition (commands).";
 
 /// `documentation/index.html`: the variable table.

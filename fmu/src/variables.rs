@@ -671,10 +671,10 @@ pub fn transport_spec() -> TableSpec {
 }
 
 /// The autopilot's table: the measurement and command inputs, the parameters (sample time,
-/// gains, feed-forward trim condition), the throttle and surface commands (direct
-/// feedthrough) and the controller's states.
+/// gains, feed-forward trim condition), the throttle and surface commands and the
+/// controller's states.
 pub fn autopilot_table() -> Vec<Variable> {
-    use crate::autopilot::{default_gain, output_dependencies, GAINS, INPUTS, OUTPUTS};
+    use crate::autopilot::{default_gain, GAINS, INPUTS, OUTPUTS};
     let mut t = Table::default();
     let starts = [
         600.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 10_000.0, 1.0, 10_000.0, 0.0, 600.0,
@@ -724,12 +724,13 @@ pub fn autopilot_table() -> Vec<Variable> {
             None,
             None,
             format!(
-                "{}: computed from the controller state and the inputs as set now (direct \
-                 feedthrough), held between samples",
+                "{}: computed in fmi2DoStep(t_k) from the inputs at t_k and output from t_k+1 \
+                 (one sample of delay, no direct feedthrough); before the first step the trim \
+                 feed-forward",
                 o.description
             ),
             Binding::ApOutput(i),
-            output_dependencies(i),
+            vec![],
         );
     }
     let units = [Some("ft/s"), Some("deg"), None, Some("deg/s")];

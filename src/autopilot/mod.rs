@@ -45,6 +45,7 @@
 //! `tests/autopilot.rs`.
 
 pub mod analysis;
+pub mod closed_loop;
 
 use crate::atmosphere::air_data;
 use crate::control::{

@@ -1,0 +1,299 @@
+//! `F16.fmu` (with actuators) and `Autopilot.fmu` composed in-process the way fmpy's
+//! container FMU composes them (a Jacobi master: at each communication point every
+//! connection is copied, then every instance steps), compared with the core's closed-loop
+//! reference `acsim::autopilot::closed_loop`: equal bit for bit. The autopilot FMU on its
+//! own: outputs, errors, saved states.
+
+mod common;
+
+use acsim::autopilot::closed_loop::{ClosedLoop, CommandSchedule, Commands};
+use acsim::autopilot::{
+    Autopilot, AutopilotGains, AutopilotInputs, AutopilotState, TrimFeedForward,
+};
+use acsim::trim::{trim, TrimOptions, TrimTarget};
+use acsim::{Aircraft, InertiaForm, SimConfig, F16};
+use acsim_fmu::export::*;
+use acsim_fmu::ffi::*;
+use common::Fmu;
+
+const DT: f64 = 0.02;
+
+/// The connections of the system model: F-16 outputs → autopilot inputs, autopilot
+/// outputs → F-16 inputs (fmu/system.py writes the same list into the container).
+pub const CONNECTIONS: [(&str, &str); 15] = [
+    ("state.vt_fps", "measured.vt_fps"),
+    ("state.alpha_rad", "measured.alpha_rad"),
+    ("state.beta_rad", "measured.beta_rad"),
+    ("state.phi_rad", "measured.phi_rad"),
+    ("state.theta_rad", "measured.theta_rad"),
+    ("state.psi_rad", "measured.psi_rad"),
+    ("state.p_rps", "measured.p_rps"),
+    ("state.q_rps", "measured.q_rps"),
+    ("state.r_rps", "measured.r_rps"),
+    ("state.alt_ft", "measured.alt_ft"),
+    ("output.an_g", "measured.an_g"),
+    ("command.throttle", "input.throttle"),
+    ("command.elevator_deg", "input.elevator_deg"),
+    ("command.aileron_deg", "input.aileron_deg"),
+    ("command.rudder_deg", "input.rudder_deg"),
+];
+
+fn update_connections(f16: &Fmu, ap: &Fmu, reversed: bool) {
+    let mut order: Vec<_> = CONNECTIONS.to_vec();
+    if reversed {
+        order.reverse();
+    }
+    for (src, dst) in order {
+        let (from, to) = if src.starts_with("command.") {
+            (ap, f16)
+        } else {
+            (f16, ap)
+        };
+        let v = from.get_real(&[src]);
+        assert_eq!(to.set_real(&[dst], &v), Fmi2Status::Ok, "{dst}");
+    }
+}
+
+fn schedule() -> CommandSchedule {
+    let hold = Commands {
+        alt_cmd_ft: 10_000.0,
+        heading_cmd_deg: 0.0,
+        vt_cmd_fps: 600.0,
+    };
+    let climb = Commands {
+        alt_cmd_ft: 12_000.0,
+        ..hold
+    };
+    let turn = Commands {
+        heading_cmd_deg: 90.0,
+        ..climb
+    };
+    let fast = Commands {
+        vt_cmd_fps: 700.0,
+        ..turn
+    };
+    CommandSchedule {
+        initial: hold,
+        changes: vec![(2.01, climb), (10.01, turn), (20.01, fast)],
+    }
+}
+
+fn reference() -> ClosedLoop {
+    // The F-16 FMU's aircraft and trim at its default parameters; the autopilot FMU's
+    // feed-forward trim (F16::new() at trim.xcg).
+    let aircraft = F16::new()
+        .with_xcg(0.3)
+        .unwrap()
+        .with_inertia(InertiaForm::PublishedRounded)
+        .with_wind_ned_fps([0.0; 3])
+        .unwrap();
+    let target = TrimTarget::level(600.0, 10_000.0);
+    let tp = trim(&aircraft, &target, &TrimOptions::default()).unwrap();
+    let ff = trim(
+        &F16::new().with_xcg(0.3).unwrap(),
+        &target,
+        &TrimOptions::default(),
+    )
+    .unwrap();
+    ClosedLoop {
+        aircraft,
+        initial_state: tp.state,
+        autopilot: Autopilot::new(
+            DT,
+            AutopilotGains::default(),
+            TrimFeedForward::from_trim(&ff),
+        )
+        .unwrap(),
+        config: SimConfig::default(),
+        actuators: true,
+    }
+}
+
+fn compose(duration_s: f64, reversed: bool) -> Vec<(Vec<f64>, Vec<f64>)> {
+    let f16 = Fmu::new(acsim_fmu::f16(), false);
+    let ap = Fmu::new(acsim_fmu::autopilot_model(), false);
+    assert_eq!(f16.set_bool("aircraft.actuators", true), Fmi2Status::Ok);
+    unsafe {
+        for f in [&f16, &ap] {
+            assert_eq!(
+                fmi2SetupExperiment(f.c, FMI2_FALSE, 0.0, 0.0, FMI2_FALSE, 0.0),
+                Fmi2Status::Ok
+            );
+            assert_eq!(fmi2EnterInitializationMode(f.c), Fmi2Status::Ok);
+        }
+        update_connections(&f16, &ap, reversed);
+        for f in [&f16, &ap] {
+            assert_eq!(fmi2ExitInitializationMode(f.c), Fmi2Status::Ok);
+        }
+    }
+    let sched = schedule();
+    let n = (duration_s / DT).round() as usize;
+    let mut out = Vec::new();
+    let mut t = 0.0;
+    for k in 0..=n {
+        let c = sched.at(k as f64 * DT);
+        ap.set_real(
+            &["alt_cmd_ft", "heading_cmd_deg", "vt_cmd_fps"],
+            &[c.alt_cmd_ft, c.heading_cmd_deg, c.vt_cmd_fps],
+        );
+        let mut x = f16.states();
+        x.extend(f16.get_real(&[
+            "surface.throttle",
+            "surface.elevator_deg",
+            "surface.aileron_deg",
+            "surface.rudder_deg",
+        ]));
+        let y = ap.get_real(&[
+            "command.throttle",
+            "command.elevator_deg",
+            "command.aileron_deg",
+            "command.rudder_deg",
+        ]);
+        out.push((x, y));
+        if k == n {
+            break;
+        }
+        // The container accumulates its time (t += h); the FMUs accept it within 1e-9.
+        assert_eq!(f16.step(t, DT), Fmi2Status::Ok);
+        assert_eq!(ap.step(t, DT), Fmi2Status::Ok);
+        t += DT;
+        update_connections(&f16, &ap, reversed);
+    }
+    out
+}
+
+#[test]
+fn jacobi_composition_equals_the_core_closed_loop_bit_for_bit_in_any_connection_order() {
+    let run = reference().fly(&schedule(), 30.0).unwrap();
+    let fmus = compose(30.0, false);
+    assert_eq!(run.len(), fmus.len());
+    for (k, (s, (x, y))) in run.iter().zip(&fmus).enumerate() {
+        let mut want = s.state.to_vec();
+        want.extend(s.surfaces);
+        assert_eq!(x, &want, "sample {k}");
+        // The autopilot's output at t_k is what the aircraft flies over [t_k, t_k+1).
+        assert_eq!(y, &s.controls.to_vec(), "sample {k}");
+    }
+    // No output feeds through, so the order of the connections does not matter.
+    assert_eq!(compose(30.0, true), fmus);
+    // And the loop did fly the commands: climbing, turning right.
+    let last = run.last().unwrap();
+    assert!(
+        last.state[11] > 11_000.0 && last.state[5] > 0.4,
+        "{:?}",
+        last.state
+    );
+}
+
+#[test]
+fn unconnected_autopilot_outputs_the_trim_and_steps_like_the_core() {
+    let ap = Fmu::new(acsim_fmu::autopilot_model(), false);
+    assert_eq!(ap.init(), Fmi2Status::Ok);
+    let f16 = F16::new().with_xcg(0.3).unwrap();
+    let tp = trim(
+        &f16,
+        &TrimTarget::level(600.0, 10_000.0),
+        &TrimOptions::default(),
+    )
+    .unwrap();
+    let y = ap.get_real(&[
+        "command.throttle",
+        "command.elevator_deg",
+        "command.aileron_deg",
+        "command.rudder_deg",
+    ]);
+    assert_eq!(y, tp.controls.to_vec());
+    assert_eq!(ap.get_real(&["measured.alpha_rad"]), vec![tp.state[1]]);
+    // A step samples the inputs; the outputs are the core's step from them.
+    ap.set_real(&["measured.q_rps", "alt_cmd_ft"], &[0.01, 10_500.0]);
+    assert_eq!(ap.step(0.0, DT), Fmi2Status::Ok);
+    let core = Autopilot::for_trim(&tp, DT).unwrap();
+    let an = f16.derivatives(&tp.state, &tp.controls).unwrap().outputs[0];
+    let mut u = AutopilotInputs::from_f16_state(&tp.state, an, 10_500.0, 0.0, 600.0);
+    u.q_rps = 0.01;
+    let (o, s) = core.step(&AutopilotState::default(), &u).unwrap();
+    assert_eq!(
+        ap.get_real(&["command.elevator_deg", "command.throttle"]),
+        vec![o.elevator_deg, o.throttle]
+    );
+    assert_eq!(
+        ap.get_real(&[
+            "controller.alt_integral_fps",
+            "controller.q_integral_deg",
+            "controller.vt_integral",
+            "controller.washout_dps"
+        ]),
+        s.to_array().to_vec()
+    );
+}
+
+#[test]
+fn autopilot_errors_are_typed_and_change_nothing() {
+    let ap = Fmu::new(acsim_fmu::autopilot_model(), true);
+    // Wrong call order.
+    assert_eq!(ap.step(0.0, DT), Fmi2Status::Error);
+    assert!(ap.last_message().unwrap().text.contains("fmi2DoStep"));
+    assert_eq!(ap.init(), Fmi2Status::Ok);
+    let before = ap.get_real(&["measured.vt_fps"]);
+    assert_eq!(
+        ap.set_real(&["measured.vt_fps"], &[f64::NAN]),
+        Fmi2Status::Error
+    );
+    assert!(ap.last_message().unwrap().text.contains("not finite"));
+    assert_eq!(ap.get_real(&["measured.vt_fps"]), before);
+    // Not a whole number of samples.
+    assert_eq!(ap.step(0.0, 0.015), Fmi2Status::Error);
+    assert!(ap
+        .last_message()
+        .unwrap()
+        .text
+        .contains("not a whole number of controller samples"));
+    // Fixed parameters after initialization.
+    assert_eq!(ap.set_real(&["gain.kp_q_s"], &[1.0]), Fmi2Status::Error);
+    // A non-positive airspeed is the controller's typed error; the state is unchanged.
+    ap.set_real(&["measured.vt_fps"], &[0.0]);
+    assert_eq!(ap.step(0.0, DT), Fmi2Status::Error);
+    assert!(ap.last_message().unwrap().text.contains("autopilot"));
+    ap.set_real(&["measured.vt_fps"], &before);
+    assert_eq!(ap.step(0.0, DT), Fmi2Status::Ok);
+    // Two samples in one step.
+    assert_eq!(ap.step(DT, 2.0 * DT), Fmi2Status::Ok);
+}
+
+#[test]
+fn autopilot_saved_state_replays() {
+    let ap = Fmu::new(acsim_fmu::autopilot_model(), false);
+    ap.init();
+    ap.set_real(&["alt_cmd_ft"], &[11_000.0]);
+    for k in 0..10 {
+        ap.step(k as f64 * DT, DT);
+    }
+    let mut s: Fmi2FmuState = core::ptr::null_mut();
+    assert_eq!(unsafe { fmi2GetFMUstate(ap.c, &mut s) }, Fmi2Status::Ok);
+    let run = |f: &Fmu| -> Vec<f64> {
+        (10..20)
+            .flat_map(|k| {
+                f.step(k as f64 * DT, DT);
+                f.get_real(&["command.elevator_deg", "controller.alt_integral_fps"])
+            })
+            .collect()
+    };
+    let first = run(&ap);
+    assert_eq!(unsafe { fmi2SetFMUstate(ap.c, s) }, Fmi2Status::Ok);
+    assert_eq!(run(&ap), first);
+    let mut n = 0usize;
+    unsafe { fmi2SerializedFMUstateSize(ap.c, s, &mut n) };
+    let mut b = vec![0u8; n];
+    unsafe { fmi2SerializeFMUstate(ap.c, s, b.as_mut_ptr() as *mut Fmi2Byte, n) };
+    let fresh = Fmu::new(acsim_fmu::autopilot_model(), false);
+    let mut p: Fmi2FmuState = core::ptr::null_mut();
+    assert_eq!(
+        unsafe { fmi2DeSerializeFMUstate(fresh.c, b.as_ptr() as *const Fmi2Byte, n, &mut p) },
+        Fmi2Status::Ok
+    );
+    assert_eq!(unsafe { fmi2SetFMUstate(fresh.c, p) }, Fmi2Status::Ok);
+    assert_eq!(run(&fresh), first);
+    for mut x in [s, p] {
+        unsafe { fmi2FreeFMUstate(ap.c, &mut x) };
+    }
+}
