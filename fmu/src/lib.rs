@@ -28,6 +28,7 @@ pub mod model_description;
 pub mod package;
 pub mod serialize;
 pub mod state_machine;
+pub mod system;
 pub mod variables;
 
 pub use aircraft::{Flight, FmuAircraft};

@@ -7,36 +7,16 @@
 mod common;
 
 use acsim::autopilot::closed_loop::{ClosedLoop, CommandSchedule, Commands};
-use acsim::autopilot::{
-    Autopilot, AutopilotGains, AutopilotInputs, AutopilotState, TrimFeedForward,
-};
+use acsim::autopilot::{Autopilot, AutopilotInputs, AutopilotState};
 use acsim::trim::{trim, TrimOptions, TrimTarget};
-use acsim::{Aircraft, InertiaForm, SimConfig, F16};
+use acsim::{Aircraft, F16};
 use acsim_fmu::export::*;
 use acsim_fmu::ffi::*;
 use common::Fmu;
 
 const DT: f64 = 0.02;
 
-/// The connections of the system model: F-16 outputs → autopilot inputs, autopilot
-/// outputs → F-16 inputs (fmu/system.py writes the same list into the container).
-pub const CONNECTIONS: [(&str, &str); 15] = [
-    ("state.vt_fps", "measured.vt_fps"),
-    ("state.alpha_rad", "measured.alpha_rad"),
-    ("state.beta_rad", "measured.beta_rad"),
-    ("state.phi_rad", "measured.phi_rad"),
-    ("state.theta_rad", "measured.theta_rad"),
-    ("state.psi_rad", "measured.psi_rad"),
-    ("state.p_rps", "measured.p_rps"),
-    ("state.q_rps", "measured.q_rps"),
-    ("state.r_rps", "measured.r_rps"),
-    ("state.alt_ft", "measured.alt_ft"),
-    ("output.an_g", "measured.an_g"),
-    ("command.throttle", "input.throttle"),
-    ("command.elevator_deg", "input.elevator_deg"),
-    ("command.aileron_deg", "input.aileron_deg"),
-    ("command.rudder_deg", "input.rudder_deg"),
-];
+use acsim_fmu::system::{reference_loop, SystemParams, CONNECTIONS};
 
 fn update_connections(f16: &Fmu, ap: &Fmu, reversed: bool) {
     let mut order: Vec<_> = CONNECTIONS.to_vec();
@@ -79,34 +59,7 @@ fn schedule() -> CommandSchedule {
 }
 
 fn reference() -> ClosedLoop {
-    // The F-16 FMU's aircraft and trim at its default parameters; the autopilot FMU's
-    // feed-forward trim (F16::new() at trim.xcg).
-    let aircraft = F16::new()
-        .with_xcg(0.3)
-        .unwrap()
-        .with_inertia(InertiaForm::PublishedRounded)
-        .with_wind_ned_fps([0.0; 3])
-        .unwrap();
-    let target = TrimTarget::level(600.0, 10_000.0);
-    let tp = trim(&aircraft, &target, &TrimOptions::default()).unwrap();
-    let ff = trim(
-        &F16::new().with_xcg(0.3).unwrap(),
-        &target,
-        &TrimOptions::default(),
-    )
-    .unwrap();
-    ClosedLoop {
-        aircraft,
-        initial_state: tp.state,
-        autopilot: Autopilot::new(
-            DT,
-            AutopilotGains::default(),
-            TrimFeedForward::from_trim(&ff),
-        )
-        .unwrap(),
-        config: SimConfig::default(),
-        actuators: true,
-    }
+    reference_loop(&SystemParams::default()).unwrap()
 }
 
 fn compose(duration_s: f64, reversed: bool) -> Vec<(Vec<f64>, Vec<f64>)> {
