@@ -57,9 +57,13 @@ libclang:
 	@ls /usr/lib/llvm-*/lib/libclang.so* >/dev/null 2>&1 || ldconfig -p | grep -q 'libclang.*\.so' || \
 	    { echo "installing libclang-dev"; apt-get update -qq && apt-get install -y -qq libclang-dev; }
 
-# target/fmu/F16.fmu and Transport.fmu (FMI 2.0 CS, linux64; release library with the recorder).
-fmu: build
+# target/fmu/F16.fmu, Transport.fmu and Autopilot.fmu (FMI 2.0 CS, linux64; release library
+# with the recorder), and the system model F16Autopilot.fmu (fmpy's container FMU of F16.fmu
+# flown by Autopilot.fmu, built by fmu/system.py).
+fmu: build venv
 	$(TARGET_DIR)/release/package-fmu --out $(FMU_DIR)
+	$(PY) fmu/system.py --f16 $(FMU_DIR)/F16.fmu --autopilot $(FMU_DIR)/Autopilot.fmu \
+	    --out $(FMU_DIR)/F16Autopilot.fmu
 
 # Regenerate the checked-in modelDescription.xml from the FMU's variable table.
 model-description:
@@ -77,6 +81,10 @@ demo: build venv fmu
 	# The same scenario through the FMU under fmpy, plotted against the native run.
 	$(PY) fmu/demo_fmpy.py --fmu $(FMU) --native $(OUT)/flight.csv --schedule demo/scenario.csv \
 	    --csv $(OUT)/fmu_flight.csv --rrd $(OUT)/fmu_flight.rrd --png $(OUT)/fmu_vs_native.png
+	# The autopilot flies a command sequence (climb 2000 ft, turn 90 deg, +100 ft/s) through the
+	# system model F16Autopilot.fmu (F16.fmu + Autopilot.fmu) with one fmpy.simulate_fmu call.
+	$(PY) fmu/demo_autopilot.py --fmu $(FMU_DIR)/F16Autopilot.fmu \
+	    --commands demo/autopilot_commands.csv --out $(OUT)
 	@echo
 	@echo "demo outputs:"
 	@echo "  $(OUT)/flight.csv   trajectory (t_s, states, controls, outputs)"
@@ -84,6 +92,7 @@ demo: build venv fmu
 	@echo "  $(OUT)/flight.rrd   rerun recording: open with '$(VENV)/bin/rerun $(OUT)/flight.rrd'"
 	@echo "                      (or any rerun viewer >= 0.36: pip install rerun-sdk)"
 	@echo "  $(OUT)/fmu_vs_native.png, fmu_flight.{csv,rrd}   the same flight through $(FMU) under fmpy"
+	@echo "  $(OUT)/autopilot.{csv,png,rrd}   the autopilot's command sequence through $(FMU_DIR)/F16Autopilot.fmu"
 
 test: lint cargo-test pytest
 
