@@ -57,7 +57,7 @@ libclang:
 	@ls /usr/lib/llvm-*/lib/libclang.so* >/dev/null 2>&1 || ldconfig -p | grep -q 'libclang.*\.so' || \
 	    { echo "installing libclang-dev"; apt-get update -qq && apt-get install -y -qq libclang-dev; }
 
-# target/fmu/F16.fmu, Transport.fmu and Autopilot.fmu (FMI 2.0 CS, linux64; release library
+# target/fmu/F16.fmu, Transport.fmu, Autopilot.fmu and F16Round.fmu (FMI 2.0 CS, linux64; release library
 # with the recorder), and the system model F16Autopilot.fmu (fmpy's container FMU of F16.fmu
 # flown by Autopilot.fmu, built by fmu/system.py).
 fmu: build venv

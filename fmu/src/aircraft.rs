@@ -2,11 +2,12 @@
 //! (trim at start, actuators, wind, turbulence, stepping, recording, saved images).
 
 use acsim::actuator::Actuator;
+use acsim::round_earth::RoundEarth;
 use acsim::trim::{Trim, TrimKind, TrimOptions, TrimTarget};
 use acsim::turbulence::{Dryden, Severity};
 use acsim::{
-    Derivatives, EnvelopePolicy, InertiaForm, Integrator, SimConfig, SimSnapshot, Simulation,
-    StateVector, StepStatus, Transport, TransportConfig, F16,
+    Aircraft, Derivatives, EnvelopePolicy, InertiaForm, Integrator, SimConfig, SimSnapshot,
+    Simulation, StateVector, StepStatus, Transport, TransportConfig, F16,
 };
 
 use crate::error::FmuError;
@@ -59,15 +60,24 @@ impl Params<'_> {
     }
 }
 
-/// An aircraft the FMU can fly: its model, and how parameters make the aircraft and its
-/// untrimmed initial state.
-pub trait FmuAircraft: Trim + 'static {
+/// Trim a flat-Earth aircraft at the parameters' condition.
+fn trim_at<A: Trim>(a: &A, p: &Params) -> Result<(A::State, A::Controls), String> {
+    let t = acsim::trim(a, &p.trim_target(), &TrimOptions::default())
+        .map_err(|e| format!("trim at the initial condition failed: {e}"))?;
+    Ok((t.state, t.controls))
+}
+
+/// An aircraft the FMU can fly: its model, and how parameters make the aircraft, its trim
+/// and its untrimmed initial state.
+pub trait FmuAircraft: Aircraft + 'static {
     /// The model (variable table, GUID, description).
     fn model() -> &'static Model;
     /// The aircraft for the parameters.
     fn from_params(p: &Params) -> Result<Self, String>;
     /// The initial state when not trimming.
-    fn untrimmed_state(p: &Params) -> Self::State;
+    fn untrimmed_state(p: &Params) -> Result<Self::State, String>;
+    /// The trimmed state and controls at the parameters' initial condition.
+    fn trimmed(&self, p: &Params) -> Result<(Self::State, Self::Controls), String>;
     /// The same aircraft in a steady wind `[north, east, down]`, ft/s.
     fn with_wind(self, wind_ned_fps: [f64; 3]) -> Result<Self, String>;
     /// The actuators selected by the `aircraft.actuators` parameter (none if it has none).
@@ -99,16 +109,11 @@ impl FmuAircraft for F16 {
         self.with_wind_ned_fps(wind_ned_fps)
             .map_err(|e| e.to_string())
     }
-    fn untrimmed_state(p: &Params) -> [f64; 13] {
-        let alpha = p.real(Param::Alpha);
-        let mut x = [0.0; 13];
-        x[0] = p.real(Param::Vt);
-        x[1] = alpha;
-        x[4] = p.real(Param::Gamma) + alpha;
-        x[5] = p.real(Param::Heading);
-        x[11] = p.real(Param::Alt);
-        x[12] = p.real(Param::Power);
-        x
+    fn untrimmed_state(p: &Params) -> Result<[f64; 13], String> {
+        Ok(flat_untrimmed(p))
+    }
+    fn trimmed(&self, p: &Params) -> Result<([f64; 13], [f64; 4]), String> {
+        trim_at(self, p)
     }
     fn actuators(&self) -> Vec<Option<Actuator>> {
         acsim::actuator::f16_actuators()
@@ -137,16 +142,75 @@ impl FmuAircraft for Transport {
         self.with_wind_ned_fps(wind_ned_fps)
             .map_err(|e| e.to_string())
     }
-    fn untrimmed_state(p: &Params) -> [f64; 6] {
+    fn untrimmed_state(p: &Params) -> Result<[f64; 6], String> {
         let alpha = p.real(Param::Alpha);
-        [
+        Ok([
             p.real(Param::Vt),
             alpha,
             p.real(Param::Gamma) + alpha,
             0.0,
             p.real(Param::Alt),
             0.0,
-        ]
+        ])
+    }
+    fn trimmed(&self, p: &Params) -> Result<([f64; 6], [f64; 2]), String> {
+        trim_at(self, p)
+    }
+}
+
+/// The F-16's 13-state flat-Earth initial state when not trimming.
+fn flat_untrimmed(p: &Params) -> [f64; 13] {
+    let alpha = p.real(Param::Alpha);
+    let mut x = [0.0; 13];
+    x[0] = p.real(Param::Vt);
+    x[1] = alpha;
+    x[4] = p.real(Param::Gamma) + alpha;
+    x[5] = p.real(Param::Heading);
+    x[11] = p.real(Param::Alt);
+    x[12] = p.real(Param::Power);
+    x
+}
+
+/// The F-16 over the round, rotating Earth (`F16Round.fmu`). Initialization places the
+/// flat-Earth state (trimmed or not) at `initial.lat_deg`, `initial.lon_deg` with
+/// `RoundEarth::state_from_flat` (Earth angle 0): the flat trim is a trim relative to the
+/// local air, so the round-Earth flight starts close to, not exactly at, equilibrium (the
+/// Coriolis and curvature terms are not trimmed out).
+impl FmuAircraft for RoundEarth<F16> {
+    fn model() -> &'static Model {
+        model_description::f16_round()
+    }
+    fn from_params(p: &Params) -> Result<Self, String> {
+        Ok(RoundEarth::new(<F16 as FmuAircraft>::from_params(p)?))
+    }
+    fn with_wind(self, wind_ned_fps: [f64; 3]) -> Result<Self, String> {
+        let terms = self.terms();
+        let f16 = self.airframe().clone().with_wind(wind_ned_fps)?;
+        Ok(RoundEarth::with_terms(f16, terms))
+    }
+    fn untrimmed_state(p: &Params) -> Result<[f64; 15], String> {
+        let f16 = <F16 as FmuAircraft>::from_params(p)?;
+        RoundEarth::new(f16)
+            .state_from_flat(
+                &flat_untrimmed(p),
+                p.real(Param::Lat),
+                p.real(Param::Lon),
+                0.0,
+            )
+            .map_err(|e| e.to_string())
+    }
+    fn trimmed(&self, p: &Params) -> Result<([f64; 15], [f64; 4]), String> {
+        let (x, u) = trim_at(self.airframe(), p)?;
+        let x = self
+            .state_from_flat(&x, p.real(Param::Lat), p.real(Param::Lon), 0.0)
+            .map_err(|e| e.to_string())?;
+        Ok((x, u))
+    }
+    fn actuators(&self) -> Vec<Option<Actuator>> {
+        acsim::actuator::f16_actuators()
+    }
+    fn span_ft(&self) -> Option<f64> {
+        Some(self.airframe().data().constants.span_ft)
     }
 }
 
@@ -276,11 +340,12 @@ impl<A: FmuAircraft> FmuModel for Flight<A> {
             .map_err(init)?;
         let config = p.sim_config();
         let (state, trim) = if p.bool(Param::TrimAtStart) {
-            let t = acsim::trim(&aircraft, &p.trim_target(), &TrimOptions::default())
-                .map_err(|e| init(format!("trim at the initial condition failed: {e}")))?;
-            (t.state, t.controls)
+            aircraft.trimmed(&p).map_err(init)?
         } else {
-            (A::untrimmed_state(&p), store_controls::<A>(&p, &input_vr))
+            (
+                A::untrimmed_state(&p).map_err(init)?,
+                store_controls::<A>(&p, &input_vr),
+            )
         };
         let mut controls = trim;
         for (c, &vr) in input_vr.iter().enumerate() {

@@ -7,6 +7,7 @@
 use core::ffi::{c_char, c_int, c_void, CStr};
 use std::panic::{catch_unwind, AssertUnwindSafe};
 
+use acsim::round_earth::RoundEarth;
 use acsim::{Transport, F16};
 
 use crate::aircraft::Flight;
@@ -291,6 +292,7 @@ unsafe fn instantiate(
         Kind::F16 => Box::new(Instance::<Flight<F16>>::new(log)),
         Kind::Transport => Box::new(Instance::<Flight<Transport>>::new(log)),
         Kind::Autopilot => Box::new(Instance::<Controller>::new(log)),
+        Kind::F16Round => Box::new(Instance::<Flight<RoundEarth<F16>>>::new(log)),
     };
     Box::into_raw(Box::new(Component {
         magic: COMPONENT_MAGIC,

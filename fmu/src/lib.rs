@@ -1,9 +1,9 @@
 //! FMI 2.0 Co-Simulation FMU of the acsim aircraft models (see `issues show 5` and
 //! DESIGN.md §6).
 //!
-//! One library serves three models, told apart by the GUID passed to `fmi2Instantiate`: the
-//! F-16 (`F16.fmu`), the transport (`Transport.fmu`) and the F-16 autopilot
-//! (`Autopilot.fmu`). Layers, outside in:
+//! One library serves four models, told apart by the GUID passed to `fmi2Instantiate`: the
+//! F-16 (`F16.fmu`), the transport (`Transport.fmu`), the F-16 autopilot (`Autopilot.fmu`)
+//! and the F-16 over the round, rotating Earth (`F16Round.fmu`). Layers, outside in:
 //!
 //! - [`export`]: the 34 `extern "C"` functions, each a one-line forward through one guard
 //!   (`catch_unwind`, state machine, error logging);
@@ -35,4 +35,4 @@ pub use aircraft::{Flight, FmuAircraft};
 pub use error::FmuError;
 pub use instance::{Instance, Slave};
 pub use model::{FmuModel, Params};
-pub use model_description::{autopilot as autopilot_model, f16, transport, Model};
+pub use model_description::{autopilot as autopilot_model, f16, f16_round, transport, Model};

@@ -33,6 +33,8 @@ pub enum Kind {
     Transport,
     /// The F-16 autopilot (a discrete controller, no aircraft).
     Autopilot,
+    /// The nonlinear F-16 over the round, rotating WGS-84 Earth.
+    F16Round,
 }
 
 /// One FMU model: identity, variable table and generated description.
@@ -149,6 +151,22 @@ pub fn transport() -> &'static Model {
     })
 }
 
+/// The F-16 over the round, rotating Earth.
+pub fn f16_round() -> &'static Model {
+    static M: OnceLock<Model> = OnceLock::new();
+    M.get_or_init(|| {
+        Model::new(
+            Kind::F16Round,
+            "F16Round",
+            "Stevens & Lewis nonlinear F-16 over the round, rotating WGS-84 Earth (J2 gravity; ECI position, \
+             body velocity relative to the Earth, attitude quaternion); same aerodynamics and engine as F16; \
+             outputs geodetic latitude, longitude, height, NED velocity and Euler angles",
+            &variables::f16_round_spec(),
+            acsim::round_earth::RoundEarth::new(F16::new()).envelope(),
+        )
+    })
+}
+
 /// The F-16 autopilot model.
 pub fn autopilot() -> &'static Model {
     static M: OnceLock<Model> = OnceLock::new();
@@ -167,8 +185,8 @@ pub fn autopilot() -> &'static Model {
 }
 
 /// All models, for GUID lookup in `fmi2Instantiate`.
-pub fn all() -> [&'static Model; 3] {
-    [f16(), transport(), autopilot()]
+pub fn all() -> [&'static Model; 4] {
+    [f16(), transport(), autopilot(), f16_round()]
 }
 
 /// FNV-1a, 128 bit, formatted as a registry-style GUID.

@@ -126,7 +126,7 @@ pub fn documentation(m: &Model) -> String {
     }
     let about = match m.kind {
         Kind::Autopilot => AUTOPILOT_ABOUT,
-        Kind::F16 | Kind::Transport => AIRCRAFT_ABOUT,
+        Kind::F16 | Kind::Transport | Kind::F16Round => AIRCRAFT_ABOUT,
     };
     format!(
         "<!DOCTYPE html>\n<html><head><meta charset=\"utf-8\"><title>{id}</title></head><body>\n\

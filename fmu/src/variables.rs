@@ -114,6 +114,10 @@ pub enum Param {
     TrimXcg,
     /// Autopilot trim condition: heading, rad.
     TrimHeading,
+    /// Round Earth: initial geodetic latitude, deg.
+    Lat,
+    /// Round Earth: initial longitude, deg.
+    Lon,
 }
 
 /// What a variable reads or writes.
@@ -407,6 +411,8 @@ pub(crate) fn param_row(p: Param) -> ParamRow {
         TrimVt => ("trim.vt_fps".into(), r, Some("ft/s"), Some(0.0), None, "feed-forward: the F-16 is trimmed wings-level at this airspeed during initialization; its controls and alpha are the feed-forward"),
         TrimAlt => ("trim.alt_ft".into(), r, Some("ft"), None, None, "feed-forward trim altitude"),
         TrimXcg => ("trim.xcg".into(), r, None, Some(0.0), Some(1.0), "feed-forward trim c.g. position, fraction of the mean aerodynamic chord"),
+        Lat => ("initial.lat_deg".into(), r, Some("deg"), Some(-90.0), Some(90.0), "initial geodetic latitude (WGS-84); the flat-Earth initial state is placed there"),
+        Lon => ("initial.lon_deg".into(), r, Some("deg"), Some(-360.0), Some(360.0), "initial longitude"),
         TrimHeading => ("trim.heading_rad".into(), r, Some("rad"), None, None, "feed-forward trim heading (the trim does not depend on it; it sets the default heading command)"),
     }
 }
@@ -637,6 +643,48 @@ pub fn f16_spec() -> TableSpec {
         // elevator (tests/direct.rs checks this numerically, without actuators: with them no
         // output feeds through).
         feedthrough: &[&[1], &[2, 3], &[], &[], &[], &[1]],
+    }
+}
+
+/// The round-Earth F-16's table spec (`F16Round.fmu`).
+pub fn f16_round_spec() -> TableSpec {
+    use acsim::round_earth::{OUTPUT_INFO, STATE_INFO};
+    let mut params: Vec<(Param, Start)> = f16_spec().params.to_vec();
+    let at = params
+        .iter()
+        .position(|(p, _)| *p == Param::Alt)
+        .expect("the F-16 has an initial altitude")
+        + 1;
+    params.insert(at, (Param::Lat, Start::Real(37.0)));
+    params.insert(at + 1, (Param::Lon, Start::Real(-122.0)));
+    TableSpec {
+        states: &STATE_INFO,
+        controls: &acsim::f16_model::CONTROL_INFO,
+        outputs: &OUTPUT_INFO,
+        control_starts: &[0.0; 4],
+        params: Vec::leak(params),
+        // As the flat F-16 for its six load/air-data outputs; the kinematic outputs (VT, α,
+        // β, position, NED velocity, Euler angles) depend on states only.
+        feedthrough: &[
+            &[1],
+            &[2, 3],
+            &[],
+            &[],
+            &[],
+            &[1],
+            &[],
+            &[],
+            &[],
+            &[],
+            &[],
+            &[],
+            &[],
+            &[],
+            &[],
+            &[],
+            &[],
+            &[],
+        ],
     }
 }
 

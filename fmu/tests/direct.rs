@@ -519,7 +519,11 @@ fn inputs_set_before_initialization_override_the_trim() {
 #[test]
 fn declared_feedthrough_matches_the_model() {
     // An output may change with an input without a step only if it declares the dependency.
-    for model in [acsim_fmu::f16(), acsim_fmu::transport()] {
+    for model in [
+        acsim_fmu::f16(),
+        acsim_fmu::transport(),
+        acsim_fmu::f16_round(),
+    ] {
         let fmu = Fmu::new(model, false);
         fmu.init();
         let outputs: Vec<_> = model

@@ -201,3 +201,56 @@ fn severity_outside_0_to_3_is_an_error() {
         .text
         .contains("turbulence.severity"));
 }
+
+#[test]
+fn round_earth_fmu_starts_at_the_given_place_and_flies_like_the_core() {
+    use acsim::round_earth::RoundEarth;
+    let fmu = Fmu::new(acsim_fmu::f16_round(), false);
+    fmu.set_real(&["initial.lat_deg", "initial.lon_deg"], &[45.0, 10.0]);
+    assert_eq!(fmu.set_bool("aircraft.actuators", true), Fmi2Status::Ok);
+    assert_eq!(fmu.init(), Fmi2Status::Ok);
+    let out = |f: &Fmu| {
+        f.get_real(&[
+            "output.lat_deg",
+            "output.lon_deg",
+            "output.alt_ft",
+            "output.vt_fps",
+            "output.psi_rad",
+            "output.v_north_fps",
+        ])
+    };
+    let o = out(&fmu);
+    assert!(
+        (o[0] - 45.0).abs() < 1e-9 && (o[1] - 10.0).abs() < 1e-9,
+        "{o:?}"
+    );
+    assert!(
+        (o[2] - 10_000.0).abs() < 1e-6 && (o[3] - 600.0).abs() < 1e-6,
+        "{o:?}"
+    );
+    assert!(o[4].abs() < 1e-9 && (o[5] - 600.0).abs() < 1.0, "{o:?}");
+    // The core: the flat trim placed at the same point, the same actuators.
+    let flat = F16::new().with_xcg(0.3).unwrap();
+    let t = trim(
+        &flat,
+        &TrimTarget::level(600.0, 10_000.0),
+        &TrimOptions::default(),
+    )
+    .unwrap();
+    let round = RoundEarth::new(flat.with_wind_ned_fps([0.0; 3]).unwrap());
+    let x0 = round.state_from_flat(&t.state, 45.0, 10.0, 0.0).unwrap();
+    let mut sim = Simulation::new(round, x0, t.controls, 0.0, SimConfig::default())
+        .unwrap()
+        .with_actuators(f16_actuators())
+        .unwrap();
+    for k in 0..500u32 {
+        assert_eq!(fmu.step(k as f64 * DT, DT), Fmi2Status::Ok);
+        sim.step(DT).unwrap();
+    }
+    assert_eq!(fmu.states(), sim.state().to_vec());
+    // 5 s north at 600 ft/s: about 3000 ft, i.e. 0.0082° of latitude; height nearly held
+    // (the flat trim is not a round-Earth trim: Coriolis and curvature act).
+    let o = out(&fmu);
+    assert!((o[0] - 45.0 - 3000.0 / 364_000.0).abs() < 3e-4, "{o:?}");
+    assert!((o[2] - 10_000.0).abs() < 20.0, "{o:?}");
+}

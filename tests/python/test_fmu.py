@@ -8,7 +8,7 @@ wrong value references, `%` in log text, threads, instantiate/free cycles and th
 flight.
 
 Inputs (environment):
-    ACSIM_FMU_DIR  folder with F16.fmu, Transport.fmu and Autopilot.fmu (default: $CARGO_TARGET_DIR/fmu or
+    ACSIM_FMU_DIR  folder with F16.fmu, Transport.fmu, Autopilot.fmu and F16Round.fmu (default: $CARGO_TARGET_DIR/fmu or
                    target/fmu, written by `make fmu`)
     ACSIM_CSV      the native demo flight (default demo/out/flight.csv, from `make demo`)
     ACSIM_SCHEDULE the demo's control schedule (default demo/scenario.csv)
@@ -55,6 +55,7 @@ FMU_DIR = Path(os.environ.get("ACSIM_FMU_DIR", TARGET / "fmu"))
 F16_FMU = FMU_DIR / "F16.fmu"
 TRANSPORT_FMU = FMU_DIR / "Transport.fmu"
 AUTOPILOT_FMU = FMU_DIR / "Autopilot.fmu"
+F16_ROUND_FMU = FMU_DIR / "F16Round.fmu"
 CSV = Path(os.environ.get("ACSIM_CSV", REPO / "demo" / "out" / "flight.csv"))
 SCHEDULE = Path(os.environ.get("ACSIM_SCHEDULE", REPO / "demo" / "scenario.csv"))
 
@@ -138,8 +139,8 @@ def doublet(t: float) -> float:
 # Validation
 
 
-@pytest.mark.parametrize("fmu", [F16_FMU, TRANSPORT_FMU, AUTOPILOT_FMU],
-                         ids=["F16", "Transport", "Autopilot"])
+@pytest.mark.parametrize("fmu", [F16_FMU, TRANSPORT_FMU, AUTOPILOT_FMU, F16_ROUND_FMU],
+                         ids=["F16", "Transport", "Autopilot", "F16Round"])
 def test_fmpy_validate_finds_no_problems(fmu: Path) -> None:
     assert fmu.is_file(), f"no FMU at {fmu}: run `make fmu`"
     assert validate_fmu(str(fmu)) == []
@@ -148,8 +149,8 @@ def test_fmpy_validate_finds_no_problems(fmu: Path) -> None:
     assert out.returncode == 0 and "No problems found." in out.stdout, out.stdout + out.stderr
 
 
-@pytest.mark.parametrize("fmu", [F16_FMU, TRANSPORT_FMU, AUTOPILOT_FMU],
-                         ids=["F16", "Transport", "Autopilot"])
+@pytest.mark.parametrize("fmu", [F16_FMU, TRANSPORT_FMU, AUTOPILOT_FMU, F16_ROUND_FMU],
+                         ids=["F16", "Transport", "Autopilot", "F16Round"])
 def test_fmutool_check_is_clean(fmu: Path) -> None:
     exe = Path(sys.executable).with_name("fmutool")
     out = subprocess.run([str(exe), "-input", str(fmu), "-check"], capture_output=True, text=True,

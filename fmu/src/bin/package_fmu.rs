@@ -1,4 +1,5 @@
-//! `package-fmu`: write `<target>/fmu/F16.fmu` and `<target>/fmu/Transport.fmu` from the
+//! `package-fmu`: write `<target>/fmu/<modelIdentifier>.fmu` for every model (F16, Transport,
+//! Autopilot, F16Round) from the
 //! library built alongside this binary; or, with `--model-description`, only regenerate the
 //! repository's `modelDescription.xml` (the F-16's, checked by `tests/library.rs`).
 //!
