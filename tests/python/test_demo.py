@@ -16,7 +16,7 @@ PNG = Path(os.environ.get("ACSIM_PNG", OUT / "flight.png"))
 STATES = ["vt_fps", "alpha_rad", "beta_rad", "phi_rad", "theta_rad", "psi_rad", "p_rps", "q_rps",
           "r_rps", "north_ft", "east_ft", "alt_ft", "power_pct"]
 CONTROLS = ["throttle", "elevator_deg", "aileron_deg", "rudder_deg"]
-OUTPUTS = ["an_g", "alat_g", "mach", "qbar_psf", "thrust_lbf"]
+OUTPUTS = ["an_g", "alat_g", "mach", "qbar_psf", "thrust_lbf", "an_pilot_g"]
 
 
 @pytest.fixture(scope="module")
