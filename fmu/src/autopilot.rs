@@ -449,9 +449,9 @@ impl FmuModel for Controller {
         })
     }
 
-    fn output_derivative(&mut self, _v: &Variable) -> Result<Option<f64>, FmuError> {
-        // Piecewise constant between samples.
-        Ok(Some(0.0))
+    fn output_derivative(&mut self, v: &Variable) -> Result<Option<f64>, FmuError> {
+        // The outputs are piecewise constant between samples.
+        Ok(matches!(v.binding, Binding::ApOutput(_) | Binding::ApState(_)).then_some(0.0))
     }
 
     fn step(&mut self, h_s: f64, p: &Params, _log: &Logger) -> Result<Stepped, FmuError> {

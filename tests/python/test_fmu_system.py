@@ -140,3 +140,15 @@ def test_recording_path_passes_through_the_container(container: Path, tmp_path: 
     simulate_fmu(str(container), stop_time=1.0, output_interval=system.STEP_S,
                  start_values={"recording_path": str(rrd)}, output=["f16.state.alt_ft"])
     assert rrd.is_file() and rrd.stat().st_size > 1000
+
+
+def test_the_readme_system_example_runs(container: Path, monkeypatch: pytest.MonkeyPatch) -> None:
+    text = (REPO / "fmu" / "README.md").read_text(encoding="utf-8")
+    section = text[text.index("## System model"):]
+    start = section.index("```python\n") + len("```python\n")
+    code = section[start:section.index("```\n", start)]
+    monkeypatch.chdir(REPO)
+    scope: dict = {}
+    exec(compile(code.replace("target/fmu/", f"{FMU_DIR}/"), "fmu/README.md", "exec"), scope)
+    r = scope["r"]
+    assert r["f16.state.vt_fps"][-1] == pytest.approx(700.0, abs=5.0)
