@@ -76,7 +76,8 @@ fn trimmed_flight_with_an_input_signal_equals_the_core_bit_for_bit() {
             "output.alat_g",
             "output.mach",
             "output.qbar_psf",
-            "output.thrust_lbf"
+            "output.thrust_lbf",
+            "output.an_pilot_g"
         ]),
         d.outputs.to_vec()
     );
@@ -518,7 +519,11 @@ fn inputs_set_before_initialization_override_the_trim() {
 #[test]
 fn declared_feedthrough_matches_the_model() {
     // An output may change with an input without a step only if it declares the dependency.
-    for model in [acsim_fmu::f16(), acsim_fmu::transport()] {
+    for model in [
+        acsim_fmu::f16(),
+        acsim_fmu::transport(),
+        acsim_fmu::f16_round(),
+    ] {
         let fmu = Fmu::new(model, false);
         fmu.init();
         let outputs: Vec<_> = model
