@@ -14,7 +14,7 @@ use crate::error::{DataError, ModelError};
 use crate::f16_model::OUTPUT_INFO as F16_OUT;
 use crate::quaternion::Quaternion;
 use crate::rigid_body::{angular_acceleration, idx as euler_idx, wind_axis_rates};
-use crate::sensors::{accelerometer_fps2, normal_load_factor_g};
+use crate::sensors::normal_load_factor_at_g;
 
 /// State indices of [`FlatQuaternion`].
 pub mod idx {
@@ -241,7 +241,8 @@ impl<A: Airframe> Aircraft for FlatQuaternion<A> {
         xd[idx::ALT] = -(ned[2] + wd);
         xd[idx::POWER] = loads.power_dot_pct_ps;
 
-        let pilot = accelerometer_fps2(f, pqr, omega_dot, self.airframe.pilot_station_ft());
+        let an_pilot =
+            normal_load_factor_at_g(f[2], pqr, omega_dot, self.airframe.pilot_station_ft(), g);
         let (phi, theta, psi) = q.to_euler_rad();
         let outputs = [
             -f[2] / g,
@@ -249,7 +250,7 @@ impl<A: Airframe> Aircraft for FlatQuaternion<A> {
             loads.mach,
             loads.qbar_psf,
             loads.thrust_lbf,
-            normal_load_factor_g(pilot, g),
+            an_pilot,
             phi,
             theta,
             psi,

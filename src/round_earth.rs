@@ -30,7 +30,7 @@ use crate::geodesy::{
 use crate::gravity::gravitation_ecef_fps2;
 use crate::quaternion::{Dcm, Quaternion};
 use crate::rigid_body::{angular_acceleration, idx as flat_idx};
-use crate::sensors::{accelerometer_fps2, normal_load_factor_g};
+use crate::sensors::normal_load_factor_at_g;
 use crate::vec3::{add, cross, mat_mul, mat_t_vec, mat_vec, sub, transpose};
 
 /// State indices of [`RoundEarth`].
@@ -451,7 +451,8 @@ impl<A: Airframe> Aircraft for RoundEarth<A> {
         let b_ned = mat_mul(&k.b, &mat_mul(&r_ecef_to_eci, &k.c_ned_to_ecef));
         let (phi, theta, psi) = Quaternion::from_dcm(&b_ned).to_euler_rad();
         let g0 = mp.g_fps2;
-        let pilot = accelerometer_fps2(f, w, w_dot, self.airframe.pilot_station_ft());
+        let an_pilot =
+            normal_load_factor_at_g(f[2], w, w_dot, self.airframe.pilot_station_ft(), g0);
         let _ = k.q;
         let outputs = [
             -f[2] / g0,
@@ -459,7 +460,7 @@ impl<A: Airframe> Aircraft for RoundEarth<A> {
             loads.mach,
             loads.qbar_psf,
             loads.thrust_lbf,
-            normal_load_factor_g(pilot, g0),
+            an_pilot,
             air.vt_fps,
             air.alpha_rad,
             air.beta_rad,

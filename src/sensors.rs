@@ -34,3 +34,21 @@ pub fn accelerometer_fps2(
 pub fn normal_load_factor_g(specific_force_fps2: [f64; 3], g_fps2: f64) -> f64 {
     -specific_force_fps2[2] / g_fps2
 }
+
+/// Normal load factor (g) sensed at body position `r_ft`: the z row of
+/// [`accelerometer_fps2`] alone, with ω × (ω × r) = ω (ω·r) − r |ω|² — what a model
+/// evaluated millions of times per second needs of it.
+#[inline]
+pub fn normal_load_factor_at_g(
+    specific_force_z_fps2: f64,
+    omega_rps: [f64; 3],
+    omega_dot_rps2: [f64; 3],
+    r_ft: [f64; 3],
+    g_fps2: f64,
+) -> f64 {
+    let [wx, wy, wz] = omega_rps;
+    let tangential_z = omega_dot_rps2[0] * r_ft[1] - omega_dot_rps2[1] * r_ft[0];
+    let w_dot_r = wx * r_ft[0] + wy * r_ft[1] + wz * r_ft[2];
+    let centripetal_z = wz * w_dot_r - r_ft[2] * (wx * wx + wy * wy + wz * wz);
+    -(specific_force_z_fps2 + tangential_z + centripetal_z) / g_fps2
+}

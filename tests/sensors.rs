@@ -1,6 +1,6 @@
 //! Accelerometers away from the c.g. (DESIGN §4.3): f(r) = F/m + ω̇ × r + ω × (ω × r).
 
-use acsim::sensors::{accelerometer_fps2, normal_load_factor_g};
+use acsim::sensors::{accelerometer_fps2, normal_load_factor_at_g, normal_load_factor_g};
 use acsim::{Aircraft, F16};
 
 #[test]
@@ -36,4 +36,37 @@ fn the_pilot_station_load_factor_adds_pitch_acceleration_and_roll_yaw_coupling()
     let d0 = at_cg.derivatives(&x, &[0.9, 20.0, -15.0, -20.0]).unwrap();
     assert_eq!(d0.outputs[5], d0.outputs[0]);
     assert!(f16.with_pilot_station_ft([f64::NAN, 0.0, 0.0]).is_err());
+}
+
+#[test]
+fn the_z_row_shortcut_equals_the_full_accelerometer() {
+    // normal_load_factor_at_g (what the models use) is the z row of accelerometer_fps2.
+    let cases = [
+        (
+            [1.0, -2.0, -30.0],
+            [0.7, -0.8, 0.9],
+            [3.0, -1.0, 2.0],
+            [15.0, 0.5, -2.0],
+        ),
+        (
+            [0.0, 0.0, -32.17],
+            [0.0, 0.3, 0.0],
+            [0.0, 1.5, 0.0],
+            [15.0, 0.0, 0.0],
+        ),
+        (
+            [5.0, 1.0, 4.0],
+            [-2.0, 0.1, 1.3],
+            [0.2, -0.4, 9.0],
+            [-3.0, 7.0, 1.0],
+        ),
+    ];
+    for (f, w, wd, r) in cases {
+        let full = normal_load_factor_g(accelerometer_fps2(f, w, wd, r), 32.17);
+        let short = normal_load_factor_at_g(f[2], w, wd, r, 32.17);
+        assert!(
+            (full - short).abs() < 1e-13 * full.abs().max(1.0),
+            "{full} vs {short}"
+        );
+    }
 }

@@ -17,7 +17,7 @@ use crate::airframe::{body_velocity_fps, AirRelative, Airframe, Gust, Loads};
 use crate::atmosphere::{air_data, MAX_ALT_FT};
 use crate::error::{DataError, ModelError};
 use crate::rigid_body::{flat_earth, idx, ForcesMoments, InertiaConstants, MassProperties};
-use crate::sensors::{accelerometer_fps2, normal_load_factor_g};
+use crate::sensors::normal_load_factor_at_g;
 pub use data::{DataVariant, F16Data};
 
 /// Degrees per radian as the book's listing writes it (RTOD = 57.29578).
@@ -391,12 +391,12 @@ impl Aircraft for F16 {
         xd[idx::EAST] += we;
         xd[idx::ALT] -= wd;
         let g = self.mass.g_fps2;
-        let f_cg = [rb.ax_fps2, rb.ay_fps2, rb.az_fps2];
-        let pilot = accelerometer_fps2(
-            f_cg,
+        let an_pilot = normal_load_factor_at_g(
+            rb.az_fps2,
             [x[idx::P], x[idx::Q], x[idx::R]],
             [xd[idx::P], xd[idx::Q], xd[idx::R]],
             self.pilot_station_ft,
+            g,
         );
         let outputs = [
             -rb.az_fps2 / g,
@@ -404,7 +404,7 @@ impl Aircraft for F16 {
             loads.mach,
             loads.qbar_psf,
             loads.thrust_lbf,
-            normal_load_factor_g(pilot, g),
+            an_pilot,
         ];
         Ok(Derivatives {
             state_dot: xd,
@@ -450,6 +450,7 @@ impl Airframe for F16 {
         self.gust
     }
     /// Air data, engine and aerodynamic coefficients of subroutine F, dimensionalized.
+    #[inline]
     fn loads(&self, a: &AirRelative, u: &F16Controls) -> Result<Loads, ModelError> {
         check_open_domain("vt_fps", a.vt_fps, 0.0, f64::INFINITY)?;
         check_open_domain("alt_ft", a.alt_ft, MIN_ALT_FT, MAX_ALT_FT)?;
