@@ -173,6 +173,8 @@ pub struct Simulation<A: Aircraft> {
     surfaces: A::Controls,
     actuators: Vec<Option<Actuator>>,
     turbulence: Option<Dryden>,
+    /// Some envelope limit is on an output (computed once per aircraft).
+    envelope_on_outputs: bool,
     config: SimConfig,
     t0_s: f64,
     // Time is base_t_s + base_steps * last_dt_s: exact multiples of dt, never accumulated.
@@ -225,6 +227,7 @@ impl<A: Aircraft> Simulation<A> {
         aircraft
             .derivatives(&state, &controls)
             .map_err(|source| SimError::Model { t_s: t0_s, source })?;
+        let on_outputs = envelope_on_outputs(&aircraft);
         let mut sim = Simulation {
             aircraft,
             state,
@@ -232,6 +235,7 @@ impl<A: Aircraft> Simulation<A> {
             surfaces: controls,
             actuators: Vec::new(),
             turbulence: None,
+            envelope_on_outputs: on_outputs,
             config,
             t0_s,
             base_t_s: t0_s,
@@ -366,6 +370,7 @@ impl<A: Aircraft> Simulation<A> {
     /// be evaluable at the current state, else the old aircraft is kept.
     pub fn set_aircraft(&mut self, aircraft: A) -> Result<(), ModelError> {
         aircraft.derivatives(&self.state, &self.surfaces)?;
+        self.envelope_on_outputs = envelope_on_outputs(&aircraft);
         self.aircraft = aircraft;
         Ok(())
     }
@@ -557,11 +562,12 @@ impl<A: Aircraft> Simulation<A> {
         let t_s = self.time_s();
         // Turbulence: advance the generator over this step and hold its gust (committed with
         // the step, so a failed step leaves the generator as it was).
-        let mut turbulence = self.turbulence;
+        let mut turbulence = None;
         let gusty;
-        let ac = match &mut turbulence {
+        let ac = match &self.turbulence {
             None => &self.aircraft,
             Some(t) => {
+                let mut t = *t;
                 let vt = self.aircraft.airspeed_fps(&self.state);
                 let alt = self.aircraft.altitude_ft(&self.state);
                 let turb_err = |e: crate::turbulence::TurbulenceError| SimError::Turbulence {
@@ -569,6 +575,7 @@ impl<A: Aircraft> Simulation<A> {
                     message: e.to_string(),
                 };
                 let gust = t.step(dt_s, vt, alt).map_err(turb_err)?;
+                turbulence = Some(t);
                 let mut a = self.aircraft.clone();
                 a.set_gust(gust).map_err(|e| SimError::Turbulence {
                     t_s,
@@ -715,12 +722,7 @@ impl<A: Aircraft> Simulation<A> {
 
     fn check_envelope(&mut self) {
         let t_s = self.time_s();
-        let needs_outputs = self
-            .aircraft
-            .envelope()
-            .iter()
-            .any(|l| matches!(l.var, crate::aircraft::VarKind::Output(_)));
-        let outputs = if needs_outputs {
+        let outputs = if self.envelope_on_outputs {
             self.derivatives().ok().map(|d| d.outputs)
         } else {
             None
@@ -760,4 +762,12 @@ impl<A: Aircraft> Simulation<A> {
             }
         }
     }
+}
+
+/// Whether any of the aircraft's envelope limits is on an output.
+fn envelope_on_outputs<A: Aircraft>(aircraft: &A) -> bool {
+    aircraft
+        .envelope()
+        .iter()
+        .any(|l| matches!(l.var, crate::aircraft::VarKind::Output(_)))
 }

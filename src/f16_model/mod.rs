@@ -133,6 +133,8 @@ pub struct F16 {
     inertia_form: InertiaForm,
     wind_ned_fps: [f64; 3],
     gust: Gust,
+    /// `gust` is not exactly zero (the derivative's fast path tests this one flag).
+    gusty: bool,
     pilot_station_ft: [f64; 3],
     mass: MassProperties,
     envelope: [EnvelopeLimit; 6],
@@ -159,6 +161,7 @@ impl F16 {
             inertia_form: InertiaForm::PublishedRounded,
             wind_ned_fps: [0.0; 3],
             gust: Gust::ZERO,
+            gusty: false,
             pilot_station_ft: PILOT_STATION_FT,
             data,
         }
@@ -183,7 +186,9 @@ impl F16 {
     /// The wind is the velocity of the air mass: VT, α, β and the body rates stay
     /// air-relative (so a steady wind does not change a trim), and the navigation equations
     /// add the wind to the ground track (DESIGN §4.3). Changing the wind between steps moves
-    /// the air mass with the aircraft in it; gusts with their own dynamics are not modelled.
+    /// the air mass with the aircraft in it. Turbulence rides on top of the wind as a
+    /// [`Gust`] ([`F16::with_gust`], or Dryden gusts through
+    /// [`crate::Simulation::set_turbulence`]).
     pub fn with_wind_ned_fps(mut self, wind_ned_fps: [f64; 3]) -> Result<F16, DataError> {
         self.wind_ned_fps = crate::aircraft::check_wind(wind_ned_fps)?;
         Ok(self)
@@ -210,6 +215,7 @@ impl F16 {
             .expect("xcg was already validated");
         f.wind_ned_fps = self.wind_ned_fps;
         f.gust = self.gust;
+        f.gusty = self.gusty;
         f.pilot_station_ft = self.pilot_station_ft;
         f
     }
@@ -229,7 +235,7 @@ impl F16 {
 
     /// The same aircraft in a gust (body axes, on top of the steady wind).
     pub fn with_gust(mut self, gust: Gust) -> Result<F16, DataError> {
-        self.gust = gust.checked()?;
+        Aircraft::set_gust(&mut self, gust)?;
         Ok(self)
     }
 
@@ -346,6 +352,7 @@ impl Aircraft for F16 {
     }
     fn set_gust(&mut self, gust: Gust) -> Result<(), DataError> {
         self.gust = gust.checked()?;
+        self.gusty = !gust.is_zero();
         Ok(())
     }
 
@@ -365,7 +372,7 @@ impl Aircraft for F16 {
 
         // The state's velocity and rates are relative to the steady air mass; a gust moves
         // the local air on top of it.
-        let air = if self.gust.is_zero() {
+        let air = if !self.gusty {
             AirRelative {
                 vt_fps: x[idx::VT],
                 alpha_rad: x[idx::ALPHA],
@@ -379,7 +386,11 @@ impl Aircraft for F16 {
         } else {
             gusty_air(x, &self.gust)
         };
-        let loads = self.loads(&air, u)?;
+        check_open_domain("alt_ft", x[idx::ALT], MIN_ALT_FT, MAX_ALT_FT)?;
+        if self.gusty {
+            check_open_domain("vt_fps", air.vt_fps, 0.0, f64::INFINITY)?;
+        }
+        let loads = self.loads_in_domain(&air, u);
         let rb = flat_earth(x, &loads.fm, &self.mass);
 
         let mut xd = [0.0; 13];
@@ -450,10 +461,17 @@ impl Airframe for F16 {
         self.gust
     }
     /// Air data, engine and aerodynamic coefficients of subroutine F, dimensionalized.
-    #[inline]
     fn loads(&self, a: &AirRelative, u: &F16Controls) -> Result<Loads, ModelError> {
         check_open_domain("vt_fps", a.vt_fps, 0.0, f64::INFINITY)?;
         check_open_domain("alt_ft", a.alt_ft, MIN_ALT_FT, MAX_ALT_FT)?;
+        Ok(self.loads_in_domain(a, u))
+    }
+}
+
+impl F16 {
+    /// [`Airframe::loads`] once VT > 0 and the altitude are known to be in the domain.
+    #[inline(always)]
+    fn loads_in_domain(&self, a: &AirRelative, u: &F16Controls) -> Loads {
         let d = &*self.data;
         let k = &d.constants;
         let air = air_data(a.vt_fps, a.alt_ft, k.rho0_slug_per_ft3);
@@ -479,7 +497,7 @@ impl Airframe for F16 {
 
         let qs = air.qbar_psf * k.wing_area_ft2;
         let qsb = qs * k.span_ft;
-        Ok(Loads {
+        Loads {
             fm: ForcesMoments {
                 fx_lbf: qs * c.cx + thrust,
                 fy_lbf: qs * c.cy,
@@ -492,6 +510,6 @@ impl Airframe for F16 {
             mach: air.mach,
             qbar_psf: air.qbar_psf,
             thrust_lbf: thrust,
-        })
+        }
     }
 }
