@@ -38,7 +38,8 @@ $(VENV)/.installed: requirements.txt
 venv: $(VENV)/.installed
 
 # The Python package (env/): an abi3 wheel built by maturin, installed into the venv.
-ENV_SRC := $(shell find env/src env/python -type f -not -name '*.so' -not -path '*/__pycache__/*') env/Cargo.toml env/pyproject.toml
+# The wheel embeds the core too: rebuild it when either changes.
+ENV_SRC := $(shell find env/src env/python src data -type f -not -name '*.so' -not -path '*/__pycache__/*') env/Cargo.toml env/pyproject.toml Cargo.toml
 $(VENV)/.acsim-wheel: $(VENV)/.installed $(ENV_SRC)
 	rm -rf $(TARGET_DIR)/wheels
 	$(VENV)/bin/maturin build --release -m env/Cargo.toml -o $(TARGET_DIR)/wheels --interpreter $(PY)

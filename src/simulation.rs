@@ -589,11 +589,18 @@ impl<A: Aircraft> Simulation<A> {
         let direct = self.actuators.is_empty();
         // The right-hand side at offset τ into the step: the surfaces move exactly (closed
         // form) under the held commands while the integrator samples them.
-        let f = |tau: f64, x: &A::State| {
+        // Stages share times (RK4's two midpoints; a sub-step's end is the next one's
+        // start), so the last surfaces are kept for the next stage at the same τ.
+        let mut last: (f64, A::Controls) = (f64::NAN, start);
+        let mut f = |tau: f64, x: &A::State| {
             let u = if direct {
                 start
+            } else if tau == last.0 {
+                last.1
             } else {
-                self.surfaces_after(&start, tau)
+                let u = self.surfaces_after(&start, tau);
+                last = (tau, u);
+                u
             };
             ac.derivatives(x, &u).map(|d| d.state_dot)
         };
@@ -623,7 +630,10 @@ impl<A: Aircraft> Simulation<A> {
                 let mut x = self.state;
                 for k in 0..n {
                     let t_sub = k as f64 * h;
-                    let g = |tau: f64, x: &A::State| f(t_sub + tau, x);
+                    let t_next = (k + 1) as f64 * h;
+                    // The end stage at the next sub-step's start time exactly.
+                    let g =
+                        |tau: f64, x: &A::State| f(if tau == h { t_next } else { t_sub + tau }, x);
                     x = match method {
                         Integrator::Euler => euler_step_at(g, &x, h),
                         Integrator::Rk2 => rk2_step_at(g, &x, h),
