@@ -87,6 +87,19 @@ impl Actuator {
     /// the exact solution of the rate-limited lag.
     #[inline]
     pub fn position_after(&self, x0: f64, command: f64, t_s: f64) -> f64 {
+        self.position_after_with(x0, command, t_s, || (-t_s / self.tau_s).exp())
+    }
+
+    /// [`Actuator::position_after`] with the lag's decay `exp(−t_s/τ)` supplied (called
+    /// only when needed), so that channels with the same τ share one exponential.
+    #[inline]
+    pub fn position_after_with(
+        &self,
+        x0: f64,
+        command: f64,
+        t_s: f64,
+        decay: impl FnOnce() -> f64,
+    ) -> f64 {
         let c = self.clamp(command);
         let e0 = c - x0;
         let knee = self.rate_limit_per_s * self.tau_s; // |error| where the rate limit ends
@@ -100,7 +113,7 @@ impl Actuator {
             let e = knee * (-(t_s - t_ramp) / self.tau_s).exp();
             return c - sign * e;
         }
-        c - e0 * (-t_s / self.tau_s).exp()
+        c - e0 * decay()
     }
 
     /// Rate at position `x` under `command`, control units per second.

@@ -348,6 +348,9 @@ impl<A: Aircraft> Simulation<A> {
     #[inline]
     fn surfaces_after(&self, start: &A::Controls, tau_s: f64) -> A::Controls {
         let mut out = self.controls;
+        // The F-16's servos share one τ: one exponential serves every channel that is not
+        // rate-limited.
+        let mut shared: (f64, f64) = (f64::NAN, f64::NAN); // (τ, exp(−t/τ))
         for ((o, s0), a) in out
             .as_mut_slice()
             .iter_mut()
@@ -355,7 +358,12 @@ impl<A: Aircraft> Simulation<A> {
             .zip(&self.actuators)
         {
             if let Some(a) = a {
-                *o = a.position_after(*s0, *o, tau_s);
+                *o = a.position_after_with(*s0, *o, tau_s, || {
+                    if shared.0 != a.tau_s {
+                        shared = (a.tau_s, (-tau_s / a.tau_s).exp());
+                    }
+                    shared.1
+                });
             }
         }
         out
