@@ -11,11 +11,9 @@ fn readme_console_examples_succeed() {
     let readme = std::fs::read_to_string(root.join("README.md")).unwrap();
     let scratch = std::env::temp_dir().join(format!("acsim-readme-{}", std::process::id()));
     std::fs::create_dir_all(scratch.join("demo")).unwrap();
-    std::fs::copy(
-        root.join("demo/scenario.csv"),
-        scratch.join("demo/scenario.csv"),
-    )
-    .unwrap();
+    for f in ["demo/scenario.csv", "demo/autopilot_commands.csv"] {
+        std::fs::copy(root.join(f), scratch.join(f)).unwrap();
+    }
     let mut in_console = false;
     let mut ran = 0;
     for line in readme.lines() {

@@ -5,7 +5,7 @@
 
 use std::fmt::Write as _;
 
-use acsim::autopilot::closed_loop::{ClosedLoop, CommandSchedule, Commands, Sample};
+use acsim::autopilot::closed_loop::{ClosedLoop, CommandSchedule, Sample};
 use acsim::autopilot::{Autopilot, AutopilotGains, TrimFeedForward};
 use acsim::trim::{trim, TrimKind, TrimOptions, TrimTarget};
 use acsim::{InertiaForm, SimConfig, F16};
@@ -96,49 +96,9 @@ pub fn reference_loop(p: &SystemParams) -> Result<ClosedLoop, String> {
     })
 }
 
-/// Parse a command schedule: a CSV with header `t_s,alt_cmd_ft,heading_cmd_deg,vt_cmd_fps`;
-/// the first row (at t = 0) holds the initial commands, each later row is in force from its
-/// time on.
+/// Parse a command schedule ([`CommandSchedule::parse_csv`], the core's format).
 pub fn parse_commands(text: &str) -> Result<CommandSchedule, String> {
-    let mut lines = text
-        .lines()
-        .map(str::trim)
-        .filter(|l| !l.is_empty() && !l.starts_with('#'));
-    let header = lines.next().ok_or("empty command schedule")?;
-    if header.replace(' ', "") != "t_s,alt_cmd_ft,heading_cmd_deg,vt_cmd_fps" {
-        return Err(format!(
-            "command schedule header `{header}`: expected t_s,alt_cmd_ft,heading_cmd_deg,vt_cmd_fps"
-        ));
-    }
-    let mut rows = Vec::new();
-    for (i, l) in lines.enumerate() {
-        let v: Vec<f64> = l
-            .split(',')
-            .map(|x| x.trim().parse::<f64>())
-            .collect::<Result<_, _>>()
-            .map_err(|err| format!("command schedule row {}: {err}", i + 1))?;
-        if v.len() != 4 || v.iter().any(|x| !x.is_finite()) {
-            return Err(format!(
-                "command schedule row {}: need 4 finite numbers",
-                i + 1
-            ));
-        }
-        rows.push((
-            v[0],
-            Commands {
-                alt_cmd_ft: v[1],
-                heading_cmd_deg: v[2],
-                vt_cmd_fps: v[3],
-            },
-        ));
-    }
-    match rows.first() {
-        Some((t, c)) if *t == 0.0 => Ok(CommandSchedule {
-            initial: *c,
-            changes: rows[1..].to_vec(),
-        }),
-        _ => Err("the command schedule's first row must be at t_s = 0".into()),
-    }
+    CommandSchedule::parse_csv(text).map_err(|e| e.to_string())
 }
 
 /// The columns of [`trajectory_csv`], named as the container FMU's outputs.

@@ -100,6 +100,60 @@ pub enum ClosedLoopError {
     /// A bad duration.
     #[error("duration_s = {0} must be finite and non-negative")]
     Duration(f64),
+    /// A malformed command schedule.
+    #[error("command schedule: {0}")]
+    Commands(String),
+}
+
+/// The header of a command-schedule CSV ([`CommandSchedule::parse_csv`]).
+pub const COMMANDS_HEADER: &str = "t_s,alt_cmd_ft,heading_cmd_deg,vt_cmd_fps";
+
+impl CommandSchedule {
+    /// Parse a command schedule: a CSV with header [`COMMANDS_HEADER`] (`#` lines are
+    /// comments); the first row, at t = 0, holds the initial commands, each later row is in
+    /// force from its time on.
+    pub fn parse_csv(text: &str) -> Result<CommandSchedule, ClosedLoopError> {
+        let bad = |m: String| ClosedLoopError::Commands(m);
+        let mut lines = text
+            .lines()
+            .map(str::trim)
+            .filter(|l| !l.is_empty() && !l.starts_with('#'));
+        let header = lines.next().ok_or_else(|| bad("empty".into()))?;
+        if header.replace(' ', "") != COMMANDS_HEADER {
+            return Err(bad(format!(
+                "header `{header}`: expected {COMMANDS_HEADER}"
+            )));
+        }
+        let mut rows: Vec<(f64, Commands)> = Vec::new();
+        for (i, l) in lines.enumerate() {
+            let v: Vec<f64> = l
+                .split(',')
+                .map(|x| x.trim().parse::<f64>())
+                .collect::<Result<_, _>>()
+                .map_err(|err| bad(format!("row {}: {err}", i + 1)))?;
+            if v.len() != 4 || v.iter().any(|x| !x.is_finite()) {
+                return Err(bad(format!("row {}: need 4 finite numbers", i + 1)));
+            }
+            if rows.last().is_some_and(|(t, _)| v[0] <= *t) {
+                return Err(bad(format!("row {}: times must increase", i + 1)));
+            }
+            rows.push((
+                v[0],
+                Commands {
+                    alt_cmd_ft: v[1],
+                    heading_cmd_deg: v[2],
+                    vt_cmd_fps: v[3],
+                },
+            ));
+        }
+        match rows.first() {
+            Some((t, c)) if *t == 0.0 => Ok(CommandSchedule {
+                initial: *c,
+                changes: rows[1..].to_vec(),
+            }),
+            _ => Err(bad("the first row must be at t_s = 0".into())),
+        }
+    }
 }
 
 /// The autopilot's outputs before its first sample: the trim feed-forward.

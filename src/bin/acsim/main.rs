@@ -3,6 +3,7 @@
 //! Every subcommand prints its result on stdout; bad input gives a one-line error naming
 //! the argument and exit code 2; a failed computation gives exit code 1.
 
+mod autopilot_cmd;
 mod choice;
 mod derivatives;
 mod error;
@@ -34,6 +35,9 @@ enum Command {
     Trim(trim_cmd::TrimArgs),
     /// Linearize about a trim (or a given point): A, B, C, D and modes.
     Linearize(linearize_cmd::LinearizeArgs),
+    /// Fly the F-16 under the autopilot through a schedule of altitude, heading and
+    /// airspeed commands.
+    Autopilot(autopilot_cmd::AutopilotArgs),
     /// Gravity of the oblate, rotating Earth (J2, WGS-84) at a geodetic latitude and altitude.
     Gravity(gravity::GravityArgs),
 }
@@ -50,6 +54,7 @@ fn run(cli: Cli) -> Result<String, CliError> {
         Command::Simulate(a) => a.aircraft.build()?.dispatch(a),
         Command::Trim(a) => a.aircraft.build()?.dispatch(a),
         Command::Linearize(a) => a.aircraft.build()?.dispatch(a),
+        Command::Autopilot(a) => a.run(),
         Command::Gravity(a) => a.run(),
     }
 }
