@@ -109,11 +109,12 @@ pytest: demo $(VENV)/.acsim-wheel
 	ACSIM_RRD=$(OUT)/fmu_flight.rrd ACSIM_CSV=$(OUT)/fmu_flight.csv $(PY) -m pytest -q tests/python/test_rrd.py
 	$(PY) -m mypy.stubtest acsim._core
 
-bench: fmu build venv
-	$(CARGO) bench --bench core --bench analysis
+bench: fmu build venv $(VENV)/.acsim-wheel
+	$(CARGO) bench --bench core --bench analysis --bench earth
 	$(CARGO) bench --features rerun --bench recording
 	$(CARGO) bench -p acsim-fmu --bench do_step
 	$(PY) fmu/bench_fmpy.py --fmu $(FMU) --acsim $(BIN)
+	$(PY) env/bench.py
 
 clean:
 	rm -rf $(OUT) $(VENV)
