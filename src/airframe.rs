@@ -45,6 +45,38 @@ impl AirRelative {
         let vt = (u * u + v * v + w * w).sqrt();
         (vt, w.atan2(u), (v / vt).asin())
     }
+
+    /// The motion relative to the local air from the body velocity `uvw_fps` and rates
+    /// `pqr_rps` relative to the mean (steady-wind) air mass, in `gust`: the gust's velocity
+    /// and rotation subtracted. At zero air-relative velocity VT, α and β are 0 (the loads
+    /// then decide whether that is in their domain).
+    #[inline]
+    pub fn in_gust(
+        uvw_fps: [f64; 3],
+        pqr_rps: [f64; 3],
+        gust: &Gust,
+        alt_ft: f64,
+        power_pct: f64,
+    ) -> AirRelative {
+        let gv = gust.velocity_body_fps;
+        let air = [uvw_fps[0] - gv[0], uvw_fps[1] - gv[1], uvw_fps[2] - gv[2]];
+        let (vt, alpha, beta) = if air == [0.0; 3] {
+            (0.0, 0.0, 0.0)
+        } else {
+            AirRelative::wind_axes(air)
+        };
+        let gr = gust.rate_body_rps;
+        AirRelative {
+            vt_fps: vt,
+            alpha_rad: alpha,
+            beta_rad: beta,
+            p_rps: pqr_rps[0] - gr[0],
+            q_rps: pqr_rps[1] - gr[1],
+            r_rps: pqr_rps[2] - gr[2],
+            alt_ft,
+            power_pct,
+        }
+    }
 }
 
 /// Body-axis velocity `[u, v, w]`, ft/s, from VT, α, β (book eq. 2.3-5).

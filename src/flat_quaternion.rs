@@ -127,7 +127,18 @@ impl<A: Airframe> FlatQuaternion<A> {
 }
 
 fn quaternion(x: &QuatState) -> Quaternion {
-    Quaternion::new(x[idx::Q0], x[idx::Q0 + 1], x[idx::Q0 + 2], x[idx::Q0 + 3])
+    quaternion_at(x, idx::Q0)
+}
+
+/// The quaternion stored in `x[q0..q0 + 4]` (scalar first).
+pub(crate) fn quaternion_at(x: &[f64], q0: usize) -> Quaternion {
+    Quaternion::new(x[q0], x[q0 + 1], x[q0 + 2], x[q0 + 3])
+}
+
+/// Normalize the quaternion stored in `x[q0..q0 + 4]` ([`Aircraft::project_state`]).
+pub(crate) fn normalize_quaternion_at(x: &mut [f64], q0: usize) {
+    let q = quaternion_at(x, q0).normalized();
+    x[q0..q0 + 4].copy_from_slice(&q.to_array());
 }
 
 /// Reject a quaternion far from unit norm (the state is normalized every step; a norm
@@ -168,8 +179,7 @@ impl<A: Airframe> Aircraft for FlatQuaternion<A> {
         self.airframe.set_gust(gust)
     }
     fn project_state(&self, x: &mut QuatState) {
-        let q = quaternion(x).normalized();
-        x[idx::Q0..idx::Q0 + 4].copy_from_slice(&q.to_array());
+        normalize_quaternion_at(x, idx::Q0);
     }
 
     fn derivatives(
@@ -189,26 +199,22 @@ impl<A: Airframe> Aircraft for FlatQuaternion<A> {
         let uvw = body_velocity_fps(vt, alpha, beta);
         let pqr = [x[idx::P], x[idx::Q], x[idx::R]];
         let gust = self.airframe.gust();
-        let gv = gust.velocity_body_fps;
-        let (vt_a, alpha_a, beta_a) = if gust.is_zero() {
-            (vt, alpha, beta)
+        let (alt, power) = (x[idx::ALT], x[idx::POWER]);
+        let air = if gust.is_zero() {
+            AirRelative {
+                vt_fps: vt,
+                alpha_rad: alpha,
+                beta_rad: beta,
+                p_rps: pqr[0],
+                q_rps: pqr[1],
+                r_rps: pqr[2],
+                alt_ft: alt,
+                power_pct: power,
+            }
         } else {
-            AirRelative::wind_axes([uvw[0] - gv[0], uvw[1] - gv[1], uvw[2] - gv[2]])
+            AirRelative::in_gust(uvw, pqr, &gust, alt, power)
         };
-        let gr = gust.rate_body_rps;
-        let loads = self.airframe.loads(
-            &AirRelative {
-                vt_fps: vt_a,
-                alpha_rad: alpha_a,
-                beta_rad: beta_a,
-                p_rps: pqr[0] - gr[0],
-                q_rps: pqr[1] - gr[1],
-                r_rps: pqr[2] - gr[2],
-                alt_ft: x[idx::ALT],
-                power_pct: x[idx::POWER],
-            },
-            u,
-        )?;
+        let loads = self.airframe.loads(&air, u)?;
         let mp = self.airframe.mass_properties();
         let g = mp.g_fps2;
         let rm = mp.inv_mass_per_slug;

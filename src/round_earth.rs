@@ -22,7 +22,7 @@ use crate::aircraft::{
 use crate::airframe::{body_velocity_fps, AirRelative, Airframe, Gust, Loads};
 use crate::error::{DataError, ModelError};
 use crate::f16_model::OUTPUT_INFO as F16_OUT;
-use crate::flat_quaternion::check_quaternion;
+use crate::flat_quaternion::{check_quaternion, normalize_quaternion_at, quaternion_at};
 use crate::geodesy::{
     ecef_to_eci, ecef_to_geodetic, eci_to_ecef, geodetic_to_ecef, meridian_radius_ft,
     ned_to_ecef_dcm, prime_vertical_radius_ft, EARTH_RATE_RPS,
@@ -31,7 +31,7 @@ use crate::gravity::gravitation_ecef_fps2;
 use crate::quaternion::{Dcm, Quaternion};
 use crate::rigid_body::{angular_acceleration, idx as flat_idx};
 use crate::sensors::normal_load_factor_at_g;
-use crate::vec3::{add, cross, mat_mul, mat_t_vec, mat_vec, sub, transpose};
+use crate::vec3::{add, cross, mat_mul, mat_t_vec, mat_vec, norm, sub, transpose};
 
 /// State indices of [`RoundEarth`].
 pub mod idx {
@@ -152,14 +152,14 @@ pub struct RoundEarth<A> {
 
 /// Everything one evaluation derives from the state before the loads.
 struct Kinematics {
-    q: Quaternion,
     b: Dcm,
     lat_rad: f64,
     lon_rad: f64,
     h_ft: f64,
     c_ned_to_ecef: Dcm,
     omega_e_body: [f64; 3],
-    v_air: [f64; 3],
+    /// Body velocity relative to the mean (steady-wind) air mass, ft/s.
+    v_mean_air: [f64; 3],
 }
 
 /// Rotation about z by `angle`: ECEF → ECI components.
@@ -286,18 +286,11 @@ impl<A: Airframe> RoundEarth<A> {
     }
 
     fn kinematics(&self, x: &RoundState) -> Result<Kinematics, ModelError> {
-        let q = check_quaternion(Quaternion::new(
-            x[idx::Q0],
-            x[idx::Q0 + 1],
-            x[idx::Q0 + 2],
-            x[idx::Q0 + 3],
-        ))?;
-        let b = q.to_dcm();
+        let b = check_quaternion(quaternion_at(x, idx::Q0))?.to_dcm();
         let p_eci = [x[0], x[1], x[2]];
-        let r = (p_eci[0] * p_eci[0] + p_eci[1] * p_eci[1] + p_eci[2] * p_eci[2]).sqrt();
         check_open_domain(
             "eci_radius_ft",
-            r,
+            norm(p_eci),
             0.5 * crate::geodesy::EQUATORIAL_RADIUS_FT,
             f64::INFINITY,
         )?;
@@ -306,18 +299,15 @@ impl<A: Airframe> RoundEarth<A> {
         let c = ned_to_ecef_dcm(lat, lon);
         let omega_e_body = mat_vec(&b, [0.0, 0.0, self.earth_rate_rps()]);
         let wind_eci = mat_vec(&rot_z(angle), mat_vec(&c, self.airframe.wind_ned_fps()));
-        let gust = self.airframe.gust();
         let v_b = [x[idx::U], x[idx::U + 1], x[idx::U + 2]];
-        let v_air = sub(sub(v_b, mat_vec(&b, wind_eci)), gust.velocity_body_fps);
         Ok(Kinematics {
-            q,
+            v_mean_air: sub(v_b, mat_vec(&b, wind_eci)),
             b,
             lat_rad: lat,
             lon_rad: lon,
             h_ft: h,
             c_ned_to_ecef: c,
             omega_e_body,
-            v_air,
         })
     }
 
@@ -328,24 +318,14 @@ impl<A: Airframe> RoundEarth<A> {
         u: &A::Controls,
     ) -> Result<(AirRelative, Loads), ModelError> {
         // The airframe's loads reject VT = 0 if they need airspeed; a body at rest has none.
-        let (vt, alpha, beta) = if k.v_air == [0.0; 3] {
-            (0.0, 0.0, 0.0)
-        } else {
-            AirRelative::wind_axes(k.v_air)
-        };
-        let gr = self.airframe.gust().rate_body_rps;
         let w = [x[idx::P], x[idx::P + 1], x[idx::P + 2]];
-        let w_air = sub(sub(w, k.omega_e_body), gr);
-        let air = AirRelative {
-            vt_fps: vt,
-            alpha_rad: alpha,
-            beta_rad: beta,
-            p_rps: w_air[0],
-            q_rps: w_air[1],
-            r_rps: w_air[2],
-            alt_ft: k.h_ft,
-            power_pct: x[idx::POWER],
-        };
+        let air = AirRelative::in_gust(
+            k.v_mean_air,
+            sub(w, k.omega_e_body),
+            &self.airframe.gust(),
+            k.h_ft,
+            x[idx::POWER],
+        );
         let loads = self.airframe.loads(&air, u)?;
         Ok((air, loads))
     }
@@ -383,9 +363,9 @@ impl<A: Airframe> Aircraft for RoundEarth<A> {
         }
     }
     fn airspeed_fps(&self, x: &RoundState) -> f64 {
-        self.kinematics(x).map_or(f64::NAN, |k| {
-            (k.v_air[0] * k.v_air[0] + k.v_air[1] * k.v_air[1] + k.v_air[2] * k.v_air[2]).sqrt()
-        })
+        let gust = self.airframe.gust().velocity_body_fps;
+        self.kinematics(x)
+            .map_or(f64::NAN, |k| norm(sub(k.v_mean_air, gust)))
     }
     fn gust_span_ft(&self) -> Option<f64> {
         self.airframe.gust_span_ft()
@@ -394,9 +374,7 @@ impl<A: Airframe> Aircraft for RoundEarth<A> {
         self.airframe.set_gust(gust)
     }
     fn project_state(&self, x: &mut RoundState) {
-        let q = Quaternion::new(x[idx::Q0], x[idx::Q0 + 1], x[idx::Q0 + 2], x[idx::Q0 + 3])
-            .normalized();
-        x[idx::Q0..idx::Q0 + 4].copy_from_slice(&q.to_array());
+        normalize_quaternion_at(x, idx::Q0);
     }
 
     fn derivatives(
@@ -432,8 +410,7 @@ impl<A: Airframe> Aircraft for RoundEarth<A> {
         let v_dot = add(sub(f, coriolis), mat_vec(&k.b, g_app));
         let w_dot = angular_acceleration(w, &loads.fm, mp);
         let p_dot = add(mat_t_vec(&k.b, v_b), cross(omega_e, p_eci));
-        let q_dot = Quaternion::new(x[idx::Q0], x[idx::Q0 + 1], x[idx::Q0 + 2], x[idx::Q0 + 3])
-            .derivative(w);
+        let q_dot = quaternion_at(x, idx::Q0).derivative(w);
 
         let mut xd = [0.0; 15];
         xd[idx::PX..idx::PX + 3].copy_from_slice(&p_dot);
@@ -453,7 +430,6 @@ impl<A: Airframe> Aircraft for RoundEarth<A> {
         let g0 = mp.g_fps2;
         let an_pilot =
             normal_load_factor_at_g(f[2], w, w_dot, self.airframe.pilot_station_ft(), g0);
-        let _ = k.q;
         let outputs = [
             -f[2] / g0,
             f[1] / g0,

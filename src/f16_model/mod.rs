@@ -384,7 +384,13 @@ impl Aircraft for F16 {
                 power_pct: x[POWER],
             }
         } else {
-            gusty_air(x, &self.gust)
+            AirRelative::in_gust(
+                body_velocity_fps(x[idx::VT], x[idx::ALPHA], x[idx::BETA]),
+                [x[idx::P], x[idx::Q], x[idx::R]],
+                &self.gust,
+                x[idx::ALT],
+                x[POWER],
+            )
         };
         check_open_domain("alt_ft", x[idx::ALT], MIN_ALT_FT, MAX_ALT_FT)?;
         if self.gusty {
@@ -421,26 +427,6 @@ impl Aircraft for F16 {
             state_dot: xd,
             outputs,
         })
-    }
-}
-
-/// Air-relative motion in a gust: body velocity minus the gust velocity, rates minus the
-/// rotational gust.
-fn gusty_air(x: &F16State, gust: &Gust) -> AirRelative {
-    let uvw = body_velocity_fps(x[idx::VT], x[idx::ALPHA], x[idx::BETA]);
-    let gv = gust.velocity_body_fps;
-    let (vt, alpha, beta) =
-        AirRelative::wind_axes([uvw[0] - gv[0], uvw[1] - gv[1], uvw[2] - gv[2]]);
-    let gr = gust.rate_body_rps;
-    AirRelative {
-        vt_fps: vt,
-        alpha_rad: alpha,
-        beta_rad: beta,
-        p_rps: x[idx::P] - gr[0],
-        q_rps: x[idx::Q] - gr[1],
-        r_rps: x[idx::R] - gr[2],
-        alt_ft: x[idx::ALT],
-        power_pct: x[POWER],
     }
 }
 
