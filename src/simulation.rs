@@ -325,17 +325,20 @@ impl<A: Aircraft> Simulation<A> {
     /// is held over the step. Fails if the aircraft takes no gusts.
     pub fn set_turbulence(&mut self, turbulence: Option<Dryden>) -> Result<(), SimError> {
         let t_s = self.time_s();
-        let gust = turbulence.as_ref().map_or(Gust::ZERO, Dryden::gust);
-        let mut aircraft = self.aircraft.clone();
-        if turbulence.is_some() || aircraft.gust_span_ft().is_some() {
-            aircraft.set_gust(gust).map_err(|e| SimError::Turbulence {
-                t_s,
-                message: e.to_string(),
-            })?;
+        if turbulence.is_some() || self.aircraft.gust_span_ft().is_some() {
+            let gust = turbulence.as_ref().map_or(Gust::ZERO, Dryden::gust);
+            self.aircraft = self.aircraft_in(gust, t_s)?;
         }
-        self.aircraft = aircraft;
         self.turbulence = turbulence;
         Ok(())
+    }
+
+    /// A copy of the aircraft in `gust` (the simulation's own is left alone until a
+    /// change commits).
+    fn aircraft_in(&self, gust: Gust, t_s: f64) -> Result<A, SimError> {
+        let mut a = self.aircraft.clone();
+        a.set_gust(gust).map_err(|e| turbulence_error(t_s, &e))?;
+        Ok(a)
     }
 
     /// [`Simulation::set_turbulence`], builder style.
@@ -470,34 +473,25 @@ impl<A: Aircraft> Simulation<A> {
                 }
             }
         }
-        let turb_err = |message: String| SimError::Turbulence {
-            t_s: snap.base_t_s,
-            message,
-        };
-        let (turbulence, aircraft) = match (&self.turbulence, &snap.turbulence_words) {
-            (None, None) => (None, self.aircraft.clone()),
-            (Some(t), Some(words)) => {
-                let mut t = *t;
-                t.restore_words(words)
-                    .map_err(|e| turb_err(e.to_string()))?;
-                let mut a = self.aircraft.clone();
-                a.set_gust(t.gust()).map_err(|e| turb_err(e.to_string()))?;
-                (Some(t), a)
-            }
-            (Some(_), None) => {
-                return Err(turb_err(
-                    "the snapshot has no turbulence state but this simulation flies in \
-                     turbulence"
-                        .into(),
-                ))
-            }
-            (None, Some(_)) => {
-                return Err(turb_err(
-                    "the snapshot has a turbulence state but this simulation flies in calm air"
-                        .into(),
-                ))
-            }
-        };
+        let turb_err = |e: &dyn fmt::Display| turbulence_error(snap.base_t_s, e);
+        let (turbulence, aircraft) =
+            match (&self.turbulence, &snap.turbulence_words) {
+                (None, None) => (None, self.aircraft.clone()),
+                (Some(t), Some(words)) => {
+                    let mut t = *t;
+                    t.restore_words(words).map_err(|e| turb_err(&e))?;
+                    (Some(t), self.aircraft_in(t.gust(), snap.base_t_s)?)
+                }
+                (Some(_), None) => {
+                    return Err(turb_err(
+                        &"the snapshot has no turbulence state but this simulation flies in \
+                      turbulence",
+                    ))
+                }
+                (None, Some(_)) => return Err(turb_err(
+                    &"the snapshot has a turbulence state but this simulation flies in calm air",
+                )),
+            };
         aircraft
             .derivatives(&snap.state, &surfaces)
             .map_err(|source| SimError::Model {
@@ -571,26 +565,18 @@ impl<A: Aircraft> Simulation<A> {
         // Turbulence: advance the generator over this step and hold its gust (committed with
         // the step, so a failed step leaves the generator as it was).
         let mut turbulence = None;
-        let gusty;
+        let mut gusty = None;
         let ac = match &self.turbulence {
             None => &self.aircraft,
             Some(t) => {
                 let mut t = *t;
                 let vt = self.aircraft.airspeed_fps(&self.state);
                 let alt = self.aircraft.altitude_ft(&self.state);
-                let turb_err = |e: crate::turbulence::TurbulenceError| SimError::Turbulence {
-                    t_s,
-                    message: e.to_string(),
-                };
-                let gust = t.step(dt_s, vt, alt).map_err(turb_err)?;
+                let gust = t
+                    .step(dt_s, vt, alt)
+                    .map_err(|e| turbulence_error(t_s, &e))?;
                 turbulence = Some(t);
-                let mut a = self.aircraft.clone();
-                a.set_gust(gust).map_err(|e| SimError::Turbulence {
-                    t_s,
-                    message: e.to_string(),
-                })?;
-                gusty = a;
-                &gusty
+                &*gusty.insert(self.aircraft_in(gust, t_s)?)
             }
         };
         let start = self.surfaces;
@@ -666,13 +652,18 @@ impl<A: Aircraft> Simulation<A> {
             });
         }
         // Commit.
-        if let Some(t) = turbulence {
-            self.aircraft = ac.clone();
+        if let (Some(t), Some(a)) = (turbulence, gusty) {
+            self.aircraft = a;
             self.turbulence = Some(t);
         }
         self.state = new_state;
         if !direct {
-            self.surfaces = self.surfaces_after(&start, dt_s);
+            // The last stage usually sat at the step's end already.
+            self.surfaces = if last.0 == dt_s {
+                last.1
+            } else {
+                self.surfaces_after(&start, dt_s)
+            };
         }
         self.rk45_h_s = rk45_h;
         if dt_s == self.last_dt_s {
@@ -788,4 +779,12 @@ fn envelope_on_outputs<A: Aircraft>(aircraft: &A) -> bool {
         .envelope()
         .iter()
         .any(|l| matches!(l.var, crate::aircraft::VarKind::Output(_)))
+}
+
+/// A turbulence failure at `t_s`.
+fn turbulence_error(t_s: f64, e: &dyn fmt::Display) -> SimError {
+    SimError::Turbulence {
+        t_s,
+        message: e.to_string(),
+    }
 }
