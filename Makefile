@@ -53,10 +53,21 @@ wheel: $(VENV)/.acsim-wheel
 build:
 	$(CARGO) build --release -p acsim -p acsim-fmu --features acsim/rerun,acsim-fmu/rerun
 
-# bindgen in the `fmi` crate (the FMU importer test, a dev-dependency of fmu/) needs libclang.
+# bindgen in the `fmi` crate (the FMU importer test, a dev-dependency of fmu/) loads libclang, the
+# C library (libclang.so / libclang-N.so.M), and needs clang's own headers. libclang-cpp.so.N (the
+# C++ library some images ship) is no use to it, so the check asks dpkg for libclang-dev (which
+# brings the library and the headers) and, off Debian, looks for the C library file itself.
 libclang:
-	@ls /usr/lib/llvm-*/lib/libclang.so* >/dev/null 2>&1 || ldconfig -p | grep -q 'libclang.*\.so' || \
-	    { echo "installing libclang-dev"; apt-get update -qq && apt-get install -y -qq libclang-dev; }
+	@if [ -n "$${LIBCLANG_PATH:-}" ] && ls "$$LIBCLANG_PATH"/libclang.so* "$$LIBCLANG_PATH"/libclang-[0-9]*.so* >/dev/null 2>&1; then \
+	    exit 0; \
+	elif command -v dpkg-query >/dev/null; then \
+	    dpkg-query -W -f='$${db:Status-Status}' libclang-dev 2>/dev/null | grep -qx installed || \
+	    { echo "installing libclang-dev (bindgen loads libclang)"; \
+	      apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq libclang-dev >/dev/null; }; \
+	elif ! ls /usr/lib/llvm*/lib/libclang.so* /usr/lib*/libclang.so* /usr/lib*/*/libclang.so* \
+	        /usr/lib*/*/libclang-[0-9]*.so* /usr/local/lib*/libclang.so* >/dev/null 2>&1; then \
+	    echo "bindgen needs libclang (the C library): install your system's libclang package"; exit 1; \
+	fi
 
 # target/fmu/F16.fmu, Transport.fmu, Autopilot.fmu and F16Round.fmu (FMI 2.0 CS, linux64; release library
 # with the recorder), and the system model F16Autopilot.fmu (fmpy's container FMU of F16.fmu

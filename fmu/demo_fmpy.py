@@ -34,25 +34,44 @@ def read_csv(path: Path) -> dict[str, np.ndarray]:
     return {name: data[:, i] for i, name in enumerate(rows[0])}
 
 
-def schedule_signal(schedule: Path, trim: dict[str, float], stop_s: float) -> np.ndarray:
-    """The schedule as an fmpy input signal for all four inputs: a repeated time marks each
-    step change (fmpy applies the right-hand value from that time on, as the CLI does)."""
+def schedule_signal(schedule: Path, trim: dict[str, float], stop_s: float,
+                    held: dict[str, float] | None = None) -> np.ndarray:
+    """The schedule as an fmpy input signal: the four controls, plus every other FMU input
+    (`held`, by variable name) at a constant value. A repeated time marks each step change
+    (fmpy applies the right-hand value from that time on, as the CLI does)."""
+    held = held or {}
     lines = [ln for ln in schedule.read_text().splitlines() if ln.strip() and not ln.startswith("#")]
     header = [h.strip() for h in lines[0].split(",")]
-    assert header[0] == "t_s", f"{schedule}: first column must be t_s"
-    dtype = [("time", np.float64)] + [(f"input.{c}", np.float64) for c in CONTROLS]
+    if header[0] != "t_s":
+        raise SystemExit(f"{schedule}: first column must be t_s, not {header[0]!r}")
+    unknown = [h for h in header[1:] if h not in CONTROLS]
+    if unknown:
+        raise SystemExit(f"{schedule}: unknown columns {unknown}; the schedule sets {CONTROLS}")
+    dtype = [("time", np.float64)] + [(f"input.{c}", np.float64) for c in CONTROLS] \
+        + [(name, np.float64) for name in held]
+    fixed = tuple(held.values())
     current = dict(trim)
     rows: list[tuple[float, ...]] = []
     for ln in lines[1:]:
         cells = [float(x) for x in ln.split(",")]
         t = cells[0]
         if rows:
-            rows.append((t, *[current[c] for c in CONTROLS]))
+            rows.append((t, *[current[c] for c in CONTROLS], *fixed))
         for name, dv in zip(header[1:], cells[1:]):
             current[name] = trim[name] + dv
-        rows.append((t, *[current[c] for c in CONTROLS]))
-    rows.append((stop_s, *[current[c] for c in CONTROLS]))
+        rows.append((t, *[current[c] for c in CONTROLS], *fixed))
+    rows.append((stop_s, *[current[c] for c in CONTROLS], *fixed))
     return np.array(rows, dtype=dtype)
+
+
+def held_inputs(fmu: Path) -> dict[str, float]:
+    """The FMU's inputs that the schedule does not set (the steady wind), at their start values,
+    so that fmpy is given every input and warns of none."""
+    from fmpy import read_model_description
+
+    scheduled = {f"input.{c}" for c in CONTROLS}
+    return {v.name: float(v.start or 0.0) for v in read_model_description(str(fmu)).modelVariables
+            if v.causality == "input" and v.name not in scheduled}
 
 
 def fly(fmu: Path, schedule: Path, trim: dict[str, float], stop_s: float, dt_s: float,
@@ -62,7 +81,7 @@ def fly(fmu: Path, schedule: Path, trim: dict[str, float], stop_s: float, dt_s: 
 
     start = {"recording.path": str(rrd)} if rrd else {}
     return simulate_fmu(str(fmu), stop_time=stop_s, output_interval=dt_s, start_values=start,
-                        input=schedule_signal(schedule, trim, stop_s),
+                        input=schedule_signal(schedule, trim, stop_s, held_inputs(fmu)),
                         output=[f"state.{s}" for s in STATES] + [f"input.{c}" for c in CONTROLS]
                         + [f"output.{o}" for o in OUTPUTS])
 
