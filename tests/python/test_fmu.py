@@ -444,3 +444,20 @@ def test_recording_path_writes_a_readable_rrd_of_the_flight(tmp_path: Path) -> N
     np.testing.assert_array_equal(np.array(t_ns)[order], np.round(r["time"] * 1e9).astype(np.int64))
     np.testing.assert_array_equal(np.array(vt)[order], r["state.vt_fps"])
     assert rerun.__version__.startswith("0.36")
+
+
+def test_demo_script_gives_fmpy_every_input_and_prints_no_warning(tmp_path: Path) -> None:
+    """`make demo` runs fmu/demo_fmpy.py; fmpy prints `Warning: missing input for variable ...`
+    for every FMU input that the input table lacks. The demo names them all (the steady wind
+    held at its start value) and its output has no warning."""
+    import subprocess
+
+    names = {v.name for v in read_model_description(str(F16_FMU)).modelVariables if v.causality == "input"}
+    assert {"input.wind_north_fps", "input.wind_east_fps", "input.wind_down_fps"} <= names
+    out = subprocess.run(
+        [sys.executable, str(REPO / "fmu" / "demo_fmpy.py"), "--fmu", str(F16_FMU), "--native", str(CSV),
+         "--schedule", str(SCHEDULE), "--csv", str(tmp_path / "fmu_flight.csv")],
+        capture_output=True, text=True, check=True, env={**os.environ, "PYTHONDONTWRITEBYTECODE": "1"})
+    text = out.stdout + out.stderr
+    assert "FMU under fmpy vs native" in text
+    assert "warning" not in text.lower(), text
