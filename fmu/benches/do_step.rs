@@ -13,7 +13,7 @@ use std::time::{Duration, Instant};
 use acsim::trim::{trim, TrimOptions, TrimTarget};
 use acsim::{SimConfig, Simulation, F16};
 use acsim_fmu::export::{fmi2DoStep, fmi2GetReal, fmi2SetReal};
-use acsim_fmu::ffi::{Fmi2Status, FMI2_TRUE};
+use acsim_fmu::fmi2::ffi::{Fmi2Status, FMI2_TRUE};
 use common::Fmu;
 use criterion::{criterion_group, Criterion};
 

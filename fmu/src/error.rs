@@ -3,9 +3,9 @@
 
 use thiserror::Error;
 
-use crate::ffi::Fmi2Status;
+use crate::fmi2::ffi::Fmi2Status;
+use crate::fmi2::state_machine::IllegalCall;
 use crate::serialize::SerializeError;
-use crate::state_machine::IllegalCall;
 
 /// Why an FMI call failed.
 #[derive(Debug, Error)]

@@ -7,18 +7,13 @@
 use core::ffi::{c_char, c_int, c_void, CStr};
 use std::panic::{catch_unwind, AssertUnwindSafe};
 
-use acsim::round_earth::RoundEarth;
-use acsim::{Transport, F16};
-
-use crate::aircraft::Flight;
-use crate::autopilot::Controller;
 use crate::error::FmuError;
-use crate::ffi::*;
-use crate::instance::{Instance, Slave};
-use crate::logger::{Category, Logger};
-use crate::model_description::{self, Kind};
+use crate::fmi2::ffi::*;
+use crate::fmi2::logger::{Category, Logger};
+use crate::fmi2::state_machine::{check, Function as Fun};
+use crate::instance::Slave;
+use crate::models;
 use crate::serialize::SavedState;
-use crate::state_machine::{check, Function as Fun};
 
 /// The names of the exported functions (`nm -D` must show exactly these).
 pub const EXPORTED: [&str; 34] = [
@@ -278,22 +273,15 @@ unsafe fn instantiate(
         ));
     }
     let guid = unsafe { string(guid) }.unwrap_or_default();
-    let Some(model) = model_description::all()
-        .into_iter()
-        .find(|m| m.guid == guid)
-    else {
-        let known: Vec<String> = model_description::all()
+    let all = models::all();
+    let Some(served) = all.iter().find(|m| m.model.guid() == guid) else {
+        let known: Vec<String> = all
             .iter()
-            .map(|m| format!("{} {}", m.identifier, m.guid))
+            .map(|m| format!("{} {}", m.model.identifier(), m.model.guid()))
             .collect();
         return fail(format!("fmuGUID {guid:?} matches none of this library's models ({}): the modelDescription.xml and the binary are from different builds", known.join(", ")));
     };
-    let slave: Box<dyn Slave> = match model.kind {
-        Kind::F16 => Box::new(Instance::<Flight<F16>>::new(log)),
-        Kind::Transport => Box::new(Instance::<Flight<Transport>>::new(log)),
-        Kind::Autopilot => Box::new(Instance::<Controller>::new(log)),
-        Kind::F16Round => Box::new(Instance::<Flight<RoundEarth<F16>>>::new(log)),
-    };
+    let slave = served.instantiate(log);
     Box::into_raw(Box::new(Component {
         magic: COMPONENT_MAGIC,
         slave,

@@ -6,16 +6,16 @@ use core::ffi::{c_char, c_int};
 use std::ffi::CString;
 
 use crate::error::FmuError;
-use crate::ffi::{
+use crate::fmi2::ffi::{
     Fmi2Status, FMI2_DO_STEP_STATUS, FMI2_LAST_SUCCESSFUL_TIME, FMI2_PENDING_STATUS,
     FMI2_TERMINATED,
 };
-use crate::logger::{Category, Logger};
+use crate::fmi2::logger::{Category, Logger};
+use crate::fmi2::state_machine::State;
 use crate::model::{FmuModel, Params, Stepped};
 use crate::model_description::Model;
 use crate::serialize::{SavedState, Value};
-use crate::state_machine::State;
-use crate::variables::{Binding, Causality, Param, Start, VarType, Variable};
+use crate::variables::{Causality, Start, VarType, Variable};
 
 /// Relative tolerance within which a step size equals the previous one (masters jitter the
 /// step by a few ulps; reusing the exact previous value keeps time = t0 + i·dt).
@@ -26,8 +26,6 @@ pub const TIME_TOL_REL: f64 = 1e-9;
 /// What `export.rs` calls: the FMI 2.0 CS functions on safe arguments. Every method assumes
 /// the state machine has already allowed the call.
 pub trait Slave: Send {
-    /// The model.
-    fn model(&self) -> &'static Model;
     /// The state-machine state.
     fn machine(&self) -> State;
     /// The logger.
@@ -92,7 +90,7 @@ pub trait Slave: Send {
 
 /// One instance of the FMU running model `M`.
 pub struct Instance<M: FmuModel> {
-    model: &'static Model,
+    model: &'static Model<M::Binding>,
     log: Logger,
     machine: State,
     store: Vec<Option<Value>>,
@@ -118,7 +116,7 @@ impl<M: FmuModel> core::fmt::Debug for Instance<M> {
     }
 }
 
-fn start_store(model: &Model) -> Vec<Option<Value>> {
+fn start_store<B>(model: &Model<B>) -> Vec<Option<Value>> {
     model
         .variables
         .iter()
@@ -131,18 +129,6 @@ fn start_store(model: &Model) -> Vec<Option<Value>> {
         })
         .collect()
 }
-
-fn type_name(t: VarType) -> &'static str {
-    match t {
-        VarType::Real => "Real",
-        VarType::Integer => "Integer",
-        VarType::Boolean => "Boolean",
-        VarType::String => "String",
-    }
-}
-
-/// Parameters that must be strictly positive (a zero step or sample time is meaningless).
-const POSITIVE: [Param; 2] = [Param::InternalStep, Param::SampleTime];
 
 impl<M: FmuModel> Instance<M> {
     /// A new instance in state *Instantiated*, logging through `log`.
@@ -175,7 +161,7 @@ impl<M: FmuModel> Instance<M> {
         function: &'static str,
         vr: u32,
         ty: VarType,
-    ) -> Result<&'static Variable, FmuError> {
+    ) -> Result<&'static Variable<M::Binding>, FmuError> {
         let model = self.model;
         let v = model.variable(vr).ok_or(FmuError::UnknownValueReference {
             function,
@@ -187,14 +173,18 @@ impl<M: FmuModel> Instance<M> {
                 function,
                 vr,
                 name: v.name.clone(),
-                actual: type_name(v.ty),
-                requested: type_name(ty),
+                actual: v.ty.name(),
+                requested: ty.name(),
             });
         }
         Ok(v)
     }
 
-    fn check_settable(&self, function: &'static str, v: &Variable) -> Result<(), FmuError> {
+    fn check_settable(
+        &self,
+        function: &'static str,
+        v: &Variable<M::Binding>,
+    ) -> Result<(), FmuError> {
         let why = match v.causality {
             Causality::Output => Some("it is an output"),
             Causality::Parameter
@@ -218,23 +208,16 @@ impl<M: FmuModel> Instance<M> {
         }
     }
 
-    fn check_value(function: &'static str, v: &Variable, val: &Value) -> Result<(), FmuError> {
+    fn check_value(
+        function: &'static str,
+        v: &Variable<M::Binding>,
+        val: &Value,
+    ) -> Result<(), FmuError> {
+        M::check_value(v, val)
+            .map_err(|problem| FmuError::InvalidArgument { function, problem })?;
         let x = match val {
             Value::Real(x) => *x,
             Value::Integer(i) => *i as f64,
-            #[cfg(not(feature = "rerun"))]
-            Value::String(s) if v.binding == Binding::Param(Param::RecordingPath) => {
-                if !s.is_empty() {
-                    return Err(FmuError::InvalidArgument {
-                        function,
-                        problem: format!(
-                            "`{}`: this FMU was built without rerun support (feature `rerun`)",
-                            v.name
-                        ),
-                    });
-                }
-                return Ok(());
-            }
             _ => return Ok(()),
         };
         if !x.is_finite() {
@@ -249,10 +232,12 @@ impl<M: FmuModel> Instance<M> {
             v.min.unwrap_or(f64::NEG_INFINITY),
             v.max.unwrap_or(f64::INFINITY),
         );
-        let min = match v.binding {
-            Binding::Param(p) if POSITIVE.contains(&p) && x <= 0.0 => f64::MIN_POSITIVE,
-            _ if x < min || x > max => min,
-            _ => return Ok(()),
+        let min = if v.positive && x <= 0.0 {
+            f64::MIN_POSITIVE
+        } else if x < min || x > max {
+            min
+        } else {
+            return Ok(());
         };
         Err(FmuError::OutOfRange {
             function,
@@ -329,7 +314,7 @@ impl<M: FmuModel> Instance<M> {
         ))
     }
 
-    fn real_value(&mut self, v: &Variable) -> Result<f64, FmuError> {
+    fn real_value(&mut self, v: &Variable<M::Binding>) -> Result<f64, FmuError> {
         if v.causality != Causality::Output {
             // Initialization may replace inputs the master did not set (trimmed controls).
             if v.causality == Causality::Input && self.machine == State::InitializationMode {
@@ -354,9 +339,6 @@ impl<M: FmuModel> Instance<M> {
 }
 
 impl<M: FmuModel> Slave for Instance<M> {
-    fn model(&self) -> &'static Model {
-        self.model
-    }
     fn machine(&self) -> State {
         self.machine
     }

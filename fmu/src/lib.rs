@@ -1,38 +1,46 @@
-//! FMI 2.0 Co-Simulation FMU of the acsim aircraft models (see `issues show 5` and
-//! DESIGN.md §6).
+//! FMI 2.0 Co-Simulation FMU of the acsim aircraft models (the crate's `README.md` tells how
+//! to build, package and use them; the standard is FMI 2.0.4, <https://fmi-standard.org>).
 //!
 //! One library serves four models, told apart by the GUID passed to `fmi2Instantiate`: the
 //! F-16 (`F16.fmu`), the transport (`Transport.fmu`), the F-16 autopilot (`Autopilot.fmu`)
-//! and the F-16 over the round, rotating Earth (`F16Round.fmu`). Layers, outside in:
+//! and the F-16 over the round, rotating Earth (`F16Round.fmu`).
 //!
-//! - [`export`]: the 34 `extern "C"` functions, each a one-line forward through one guard
-//!   (`catch_unwind`, state machine, error logging);
-//! - [`state_machine`]: the allowed-states table;
-//! - [`instance`]: the generic safe instance (variable store and its checks, state machine
-//!   transitions, stepping, saved states) over any [`FmuModel`] ([`model`]);
-//! - the models: [`aircraft`] (an aircraft flown by the core's `Simulation`: trim at start,
-//!   actuators, wind, turbulence, recording) and [`autopilot`] (the discrete controller);
-//! - [`variables`] → [`model_description`]: the one variable table and the XML made from it;
-//! - [`serialize`]: the portable saved-state format; [`logger`]; [`ffi`]: the C types.
+//! # Layers, bottom up
+//!
+//! Each layer imports only the layers below it (`python3 fmu/check_layers.py` checks this and
+//! that no module imports, directly or through others, a module that imports it):
+//!
+//! 1. [`fmi2`]: the standard's C types, the allowed-states table, the importer's logger with
+//!    the declared log categories;
+//! 2. the generic machinery, knowing no particular model: [`units`] and [`variables`] (a
+//!    variable table over any binding type) → [`model_description`] (the XML and its GUID)
+//!    and [`documentation`]; [`serialize`] (the saved-state format), [`error`]; [`model`]
+//!    (the [`FmuModel`] trait) → [`instance`] (the variable store and its checks, stepping,
+//!    saved states over any model); [`package`] (the `.fmu` archive);
+//! 3. [`models`]: each model with its own variable table, parameter and binding types —
+//!    [`models::aircraft`] (an aircraft flown by the core's `Simulation`: trim at start,
+//!    actuators, wind, turbulence, recording), [`models::autopilot`] (the discrete
+//!    controller), [`models::system`] (the F16Autopilot connections) — and the list of them;
+//! 4. [`export`]: the 34 `extern "C"` functions, each a one-line forward through one guard
+//!    (`catch_unwind`, state machine, error logging).
 #![warn(missing_docs)]
 
-pub mod aircraft;
-pub mod autopilot;
+pub mod documentation;
 pub mod error;
 pub mod export;
-pub mod ffi;
+pub mod fmi2;
 pub mod instance;
-pub mod logger;
 pub mod model;
 pub mod model_description;
+pub mod models;
 pub mod package;
 pub mod serialize;
-pub mod state_machine;
-pub mod system;
+pub mod units;
 pub mod variables;
 
-pub use aircraft::{Flight, FmuAircraft};
 pub use error::FmuError;
 pub use instance::{Instance, Slave};
 pub use model::{FmuModel, Params};
-pub use model_description::{autopilot as autopilot_model, f16, f16_round, transport, Model};
+pub use model_description::Model;
+pub use models::aircraft::{f16, f16_round, transport, Flight, FmuAircraft};
+pub use models::autopilot::autopilot as autopilot_model;

@@ -1,68 +1,69 @@
 //! What a model must provide to become an FMU: the [`FmuModel`] trait. The ABI layer
 //! (`export.rs`), the state machine, the logger, the variable store and the saved-state
-//! format are shared; a model brings its variable table ([`crate::Model`]) and the few
-//! operations below, and never sees an FMI type or a C pointer.
+//! format are shared; a model brings its variable table ([`Model`], bound to the model's own
+//! binding type) and the few operations below, and never sees an FMI type or a C pointer.
 //!
-//! Two kinds of model implement it: an aircraft flown by the core's `Simulation`
-//! ([`crate::aircraft::Flight`]) and the discrete autopilot ([`crate::autopilot`]).
+//! Two kinds of model implement it (`crate::models`): an aircraft flown by the core's
+//! `Simulation` and the discrete autopilot.
+
+use core::fmt::Debug;
 
 use crate::error::FmuError;
-use crate::logger::Logger;
+use crate::fmi2::logger::Logger;
 use crate::model_description::Model;
 use crate::serialize::{Image, Value};
-use crate::variables::{Binding, Param, Variable};
+use crate::variables::Variable;
 
-/// Read-only view of the stored parameter and input values.
+/// Read-only view of the stored parameter and input values of a model whose variables are
+/// bound to `B`.
 #[derive(Debug, Clone, Copy)]
-pub struct Params<'a> {
-    pub(crate) model: &'static Model,
-    pub(crate) store: &'a [Option<Value>],
+pub struct Params<'a, B: 'static> {
+    model: &'static Model<B>,
+    store: &'a [Option<Value>],
 }
 
-impl<'a> Params<'a> {
+impl<'a, B: PartialEq> Params<'a, B> {
     /// A view of `store` (by value reference) for `model`.
-    pub fn new(model: &'static Model, store: &'a [Option<Value>]) -> Params<'a> {
+    pub fn new(model: &'static Model<B>, store: &'a [Option<Value>]) -> Params<'a, B> {
         Params { model, store }
     }
 
-    fn value(&self, p: Param) -> Option<&Value> {
-        let i = self
-            .model
-            .variables
-            .iter()
-            .position(|v| v.binding == Binding::Param(p))?;
-        self.store[i].as_ref()
+    /// The model.
+    pub fn model(&self) -> &'static Model<B> {
+        self.model
     }
-    /// Whether the model has the parameter.
-    pub fn has(&self, p: Param) -> bool {
-        self.value(p).is_some()
+
+    fn value(&self, b: impl Into<B>) -> Option<&'a Value> {
+        let b = b.into();
+        let i = self.model.variables.iter().position(|v| v.binding == b)?;
+        let store: &'a [Option<Value>] = self.store;
+        store[i].as_ref()
+    }
+    /// Whether the model has the variable.
+    pub fn has(&self, b: impl Into<B>) -> bool {
+        self.value(b).is_some()
     }
     /// A real parameter (0 when the model has none).
-    pub fn real(&self, p: Param) -> f64 {
-        match self.value(p) {
+    pub fn real(&self, b: impl Into<B>) -> f64 {
+        match self.value(b) {
             Some(Value::Real(x)) => *x,
             _ => 0.0,
         }
     }
     /// An integer parameter (0 when absent).
-    pub fn int(&self, p: Param) -> i32 {
-        match self.value(p) {
+    pub fn int(&self, b: impl Into<B>) -> i32 {
+        match self.value(b) {
             Some(Value::Integer(x)) => *x,
             _ => 0,
         }
     }
     /// A boolean parameter (false when absent).
-    pub fn bool(&self, p: Param) -> bool {
-        matches!(self.value(p), Some(Value::Boolean(true)))
+    pub fn bool(&self, b: impl Into<B>) -> bool {
+        matches!(self.value(b), Some(Value::Boolean(true)))
     }
     /// A string parameter (empty when absent).
-    pub fn string(&self, p: Param) -> &'a str {
-        let i = self
-            .model
-            .variables
-            .iter()
-            .position(|v| v.binding == Binding::Param(p));
-        match i.and_then(|i| self.store[i].as_ref()) {
+    pub fn string(&self, b: impl Into<B>) -> &'a str {
+        match self.value(b) {
             Some(Value::String(s)) => s,
             _ => "",
         }
@@ -94,8 +95,17 @@ pub enum Stepped {
 /// machine allows it; values passed in have been checked against the variable table (type,
 /// causality, finiteness, min/max).
 pub trait FmuModel: Send + Sized + 'static {
+    /// What the model's variables are bound to.
+    type Binding: Copy + PartialEq + Debug + Send + Sync + 'static;
+
     /// The model (variable table, GUID, description).
-    fn model() -> &'static Model;
+    fn model() -> &'static Model<Self::Binding>;
+
+    /// A check of `value` for variable `v` beyond type, finiteness and range (which the
+    /// instance makes); `Err` is the problem, and the old value is kept.
+    fn check_value(_v: &Variable<Self::Binding>, _value: &Value) -> Result<(), String> {
+        Ok(())
+    }
 
     /// Build the running model from the parameters and inputs at initialization.
     /// `store` may be updated (e.g. inputs the master did not set take trimmed values);
@@ -108,7 +118,7 @@ pub trait FmuModel: Send + Sized + 'static {
 
     /// Called once when initialization ends (e.g. to open a recording); returns a line for
     /// the event log.
-    fn start(&mut self, p: &Params, log: &Logger) -> Result<String, FmuError>;
+    fn start(&mut self, p: &Params<Self::Binding>, log: &Logger) -> Result<String, FmuError>;
 
     /// The model's time, s.
     fn time_s(&self) -> f64;
@@ -117,26 +127,35 @@ pub trait FmuModel: Send + Sized + 'static {
     /// already holds the new values. On error the caller restores the old values.
     fn set_inputs(
         &mut self,
-        p: &Params,
+        p: &Params<Self::Binding>,
         changed: &[u32],
         function: &'static str,
     ) -> Result<(), FmuError>;
 
     /// A real value not held in the store (an output).
-    fn output(&mut self, v: &Variable, p: &Params) -> Result<f64, FmuError>;
+    fn output(
+        &mut self,
+        v: &Variable<Self::Binding>,
+        p: &Params<Self::Binding>,
+    ) -> Result<f64, FmuError>;
 
     /// The first time derivative of an output, or `None` if it has none.
-    fn output_derivative(&mut self, v: &Variable) -> Result<Option<f64>, FmuError>;
+    fn output_derivative(&mut self, v: &Variable<Self::Binding>) -> Result<Option<f64>, FmuError>;
 
     /// Advance exactly `h_s` (positive, finite, jitter already removed). On error the model
     /// must be unchanged.
-    fn step(&mut self, h_s: f64, p: &Params, log: &Logger) -> Result<Stepped, FmuError>;
+    fn step(
+        &mut self,
+        h_s: f64,
+        p: &Params<Self::Binding>,
+        log: &Logger,
+    ) -> Result<Stepped, FmuError>;
 
     /// The numeric image for `fmi2GetFMUstate`.
     fn save(&self) -> Image;
 
     /// Rebuild from parameters `p` and an image made by [`FmuModel::save`].
-    fn restore(p: &Params, image: &Image) -> Result<Self, String>;
+    fn restore(p: &Params<Self::Binding>, image: &Image) -> Result<Self, String>;
 
     /// Close anything open (recordings) at terminate, reset or end of the model.
     fn finish(&mut self) -> Result<(), FmuError> {

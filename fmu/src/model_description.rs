@@ -1,53 +1,43 @@
-//! The models this library serves (F-16 and transport), each with its variable table, and
-//! `modelDescription.xml` generated from it. The GUID is an FNV-1a 128-bit hash of the
-//! description rendered with an empty GUID, so any change to the table changes it.
+//! A model's identity and variable table, and the `modelDescription.xml` generated from it.
+//! The GUID is an FNV-1a 128-bit hash of the description rendered with an empty GUID, so any
+//! change to the table changes it. Generic over the model's binding type; the models
+//! themselves are in `crate::models`.
 
 use std::fmt::Write as _;
-use std::sync::OnceLock;
 
-use acsim::{Aircraft, Transport, VarInfo, F16};
+use acsim::VarInfo;
 
-use crate::variables::{self, Causality, Start, TableSpec, VarType, Variability, Variable, UNITS};
+use crate::fmi2::logger::LOG_CATEGORIES;
+use crate::units::{unit, UNITS};
+use crate::variables::{Causality, Start, VarType, Variable};
 
-/// Log categories declared in the model description (name, description).
-pub const LOG_CATEGORIES: [(&str, &str); 6] = [
-    ("logEvents", "flight events: trim result, envelope exits and re-entries, ground contact"),
-    ("logStatusWarning", "calls that return fmi2Warning"),
-    ("logStatusDiscard", "calls that return fmi2Discard (end of flight)"),
-    ("logStatusError", "calls that return fmi2Error (wrong call order, bad value reference, bad value, failed step)"),
-    ("logStatusFatal", "calls that return fmi2Fatal (an internal error was caught)"),
-    ("logAll", "all of the above"),
-];
-
-/// Default experiment: stop time and communication step, s.
+/// Default experiment: stop time, s.
 pub const DEFAULT_STOP_TIME_S: f64 = 10.0;
 /// Default communication step, s.
 pub const DEFAULT_STEP_SIZE_S: f64 = 0.01;
 
-/// Which aircraft a model flies.
+/// What names an FMU model: identifier, description and the documentation's overview.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum Kind {
-    /// The nonlinear F-16.
-    F16,
-    /// The longitudinal transport aircraft.
-    Transport,
-    /// The F-16 autopilot (a discrete controller, no aircraft).
-    Autopilot,
-    /// The nonlinear F-16 over the round, rotating WGS-84 Earth.
-    F16Round,
-}
-
-/// One FMU model: identity, variable table and generated description.
-#[derive(Debug)]
-pub struct Model {
-    /// Which aircraft.
-    pub kind: Kind,
+pub struct Identity {
     /// `modelName` and `modelIdentifier` (the library file's stem).
     pub identifier: &'static str,
     /// Description.
     pub description: &'static str,
+    /// The overview paragraph of `documentation/index.html` (HTML).
+    pub about: &'static str,
+}
+
+/// One FMU model: identity, variable table and generated description.
+#[derive(Debug)]
+pub struct Model<B> {
+    /// `modelName` and `modelIdentifier` (the library file's stem).
+    pub identifier: &'static str,
+    /// Description.
+    pub description: &'static str,
+    /// The overview paragraph of `documentation/index.html` (HTML).
+    pub about: &'static str,
     /// The variable table.
-    pub variables: Vec<Variable>,
+    pub variables: Vec<Variable<B>>,
     /// The core's state variables.
     pub states: &'static [VarInfo],
     /// The core's controls.
@@ -60,38 +50,19 @@ pub struct Model {
     pub xml: String,
 }
 
-impl Model {
-    fn new(
-        kind: Kind,
-        identifier: &'static str,
-        description: &'static str,
-        spec: &TableSpec,
-        envelope: &[acsim::EnvelopeLimit],
-    ) -> Model {
-        Model::from_table(
-            kind,
-            identifier,
-            description,
-            variables::build(spec, envelope),
-            (spec.states, spec.controls),
-            DEFAULT_STEP_SIZE_S,
-        )
-    }
-
+impl<B> Model<B> {
     /// A model from its variable table; `names` are the core's states and controls (the
     /// names saved events may refer to).
-    pub fn from_table(
-        kind: Kind,
-        identifier: &'static str,
-        description: &'static str,
-        variables: Vec<Variable>,
+    pub fn new(
+        id: Identity,
+        variables: Vec<Variable<B>>,
         names: (&'static [VarInfo], &'static [VarInfo]),
         step_size_s: f64,
-    ) -> Model {
+    ) -> Model<B> {
         let mut m = Model {
-            kind,
-            identifier,
-            description,
+            identifier: id.identifier,
+            description: id.description,
+            about: id.about,
             variables,
             states: names.0,
             controls: names.1,
@@ -115,78 +86,14 @@ impl Model {
     }
 
     /// The variable with value reference `vr`.
-    pub fn variable(&self, vr: u32) -> Option<&Variable> {
+    pub fn variable(&self, vr: u32) -> Option<&Variable<B>> {
         self.variables.get(vr as usize)
     }
-}
 
-/// The F-16 model. (A lazily computed constant: immutable once built, shared by all
-/// instances; there is no mutable global state.)
-pub fn f16() -> &'static Model {
-    static M: OnceLock<Model> = OnceLock::new();
-    M.get_or_init(|| {
-        Model::new(
-            Kind::F16,
-            "F16",
-            "Stevens & Lewis nonlinear F-16 (NASA TP-1538 aerodynamics), flat Earth, 6-DOF + engine lag; \
-             units of the book (ft, lbf, slug, rad; surfaces in deg) declared with SI factors",
-            &variables::f16_spec(),
-            F16::new().envelope(),
-        )
-    })
-}
-
-/// The transport model.
-pub fn transport() -> &'static Model {
-    static M: OnceLock<Model> = OnceLock::new();
-    M.get_or_init(|| {
-        Model::new(
-            Kind::Transport,
-            "Transport",
-            "Stevens & Lewis generic transport aircraft, longitudinal 3-DOF with analytic aerodynamics; \
-             units of the book (ft, lbf, rad; elevator in deg) declared with SI factors",
-            &variables::transport_spec(),
-            Transport::new().envelope(),
-        )
-    })
-}
-
-/// The F-16 over the round, rotating Earth.
-pub fn f16_round() -> &'static Model {
-    static M: OnceLock<Model> = OnceLock::new();
-    M.get_or_init(|| {
-        Model::new(
-            Kind::F16Round,
-            "F16Round",
-            "Stevens & Lewis nonlinear F-16 over the round, rotating WGS-84 Earth (J2 gravity; ECI position, \
-             body velocity relative to the Earth, attitude quaternion); same aerodynamics and engine as F16; \
-             outputs geodetic latitude, longitude, height, NED velocity and Euler angles",
-            &variables::f16_round_spec(),
-            acsim::round_earth::RoundEarth::new(F16::new()).envelope(),
-        )
-    })
-}
-
-/// The F-16 autopilot model.
-pub fn autopilot() -> &'static Model {
-    static M: OnceLock<Model> = OnceLock::new();
-    M.get_or_init(|| {
-        Model::from_table(
-            Kind::Autopilot,
-            "Autopilot",
-            "Stevens & Lewis-style F-16 autopilot (acsim::autopilot): pitch-rate CAS with altitude hold, \
-             heading/bank hold with yaw damper, auto-throttle; discrete, sampled every sample_time_s in \
-             fmi2DoStep, its throttle and surface commands output one sample later",
-            variables::autopilot_table(),
-            (&[], &[]),
-            0.02,
-        )
-    })
-}
-
-/// All models, for GUID lookup in `fmi2Instantiate`.
-pub fn all() -> [&'static Model; 4] {
-    [f16(), transport(), autopilot(), f16_round()]
+    /// The variable named `name`.
+    pub fn named(&self, name: &str) -> Option<&Variable<B>> {
+        self.variables.iter().find(|v| v.name == name)
+    }
 }
 
 /// FNV-1a, 128 bit, formatted as a registry-style GUID.
@@ -219,7 +126,7 @@ fn num(x: f64) -> String {
     format!("{x}")
 }
 
-fn render(m: &Model) -> String {
+fn render<B>(m: &Model<B>) -> String {
     let mut s = String::new();
     let w = &mut s;
     let _ = writeln!(w, r#"<?xml version="1.0" encoding="UTF-8"?>"#);
@@ -273,16 +180,8 @@ fn render(m: &Model) -> String {
     );
     let _ = writeln!(w, "  <ModelVariables>");
     for (i, v) in m.variables.iter().enumerate() {
-        let causality = match v.causality {
-            Causality::Parameter => "parameter",
-            Causality::Input => "input",
-            Causality::Output => "output",
-        };
-        let variability = match v.variability {
-            Variability::Fixed => "fixed",
-            Variability::Discrete => "discrete",
-            Variability::Continuous => "continuous",
-        };
+        let causality = v.causality.name();
+        let variability = v.variability.name();
         let _ = write!(
             w,
             r#"    <!-- {} --><ScalarVariable name="{}" valueReference="{}" causality="{causality}" variability="{variability}""#,
@@ -294,16 +193,11 @@ fn render(m: &Model) -> String {
             let _ = write!(w, r#" initial="{init}""#);
         }
         let _ = write!(w, r#" description="{}">"#, esc(&v.description));
-        let tag = match v.ty {
-            VarType::Real => "Real",
-            VarType::Integer => "Integer",
-            VarType::Boolean => "Boolean",
-            VarType::String => "String",
-        };
+        let tag = v.ty.name();
         let _ = write!(w, "<{tag}");
         if let Some(u) = v.unit {
             let _ = write!(w, r#" unit="{}""#, esc(u));
-            if let Some((d, _)) = variables::unit(u).and_then(|u| u.display) {
+            if let Some((d, _)) = unit(u).and_then(|u| u.display) {
                 let _ = write!(w, r#" displayUnit="{}""#, esc(d));
             }
         }
@@ -374,38 +268,4 @@ fn render(m: &Model) -> String {
     let _ = writeln!(w, "  </ModelStructure>");
     let _ = writeln!(w, "</fmiModelDescription>");
     s
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn guid_is_derived_from_content_and_value_references_are_unique() {
-        for m in all() {
-            assert!(m.xml.contains(&format!(r#"guid="{}""#, m.guid)));
-            assert_eq!(m.guid.len(), 38);
-            let mut names: Vec<&str> = m.variables.iter().map(|v| v.name.as_str()).collect();
-            names.sort();
-            names.dedup();
-            assert_eq!(
-                names.len(),
-                m.variables.len(),
-                "{}: duplicate names",
-                m.identifier
-            );
-            for (i, v) in m.variables.iter().enumerate() {
-                assert_eq!(v.vr as usize, i);
-                if let Some(u) = v.unit {
-                    assert!(
-                        variables::unit(u).is_some(),
-                        "{}: unit {u} undeclared",
-                        v.name
-                    );
-                }
-            }
-        }
-        assert_ne!(f16().guid, transport().guid);
-        assert_ne!(f16().guid, autopilot().guid);
-    }
 }

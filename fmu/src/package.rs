@@ -6,9 +6,36 @@
 use std::io;
 use std::path::Path;
 
-use crate::model_description::{Kind, Model};
+use crate::documentation::index_html;
+use crate::model_description::Model;
 use crate::serialize::crc32;
-use crate::variables::{Causality, Start};
+
+/// What goes into an `.fmu`, whatever the model's binding type.
+pub trait Packaged: Sync {
+    /// `modelIdentifier` (the archive's and the library's stem).
+    fn identifier(&self) -> &'static str;
+    /// The GUID.
+    fn guid(&self) -> &str;
+    /// `modelDescription.xml`.
+    fn xml(&self) -> &str;
+    /// `documentation/index.html`.
+    fn documentation(&self) -> String;
+}
+
+impl<B: Sync> Packaged for Model<B> {
+    fn identifier(&self) -> &'static str {
+        self.identifier
+    }
+    fn guid(&self) -> &str {
+        &self.guid
+    }
+    fn xml(&self) -> &str {
+        &self.xml
+    }
+    fn documentation(&self) -> String {
+        index_html(self)
+    }
+}
 
 /// One file of an archive.
 #[derive(Debug, Clone)]
@@ -78,77 +105,16 @@ pub fn zip(entries: &[Entry]) -> io::Result<Vec<u8>> {
     Ok(out)
 }
 
-fn esc(s: &str) -> String {
-    s.replace('&', "&amp;")
-        .replace('<', "&lt;")
-        .replace('>', "&gt;")
-}
-
-const AIRCRAFT_ABOUT: &str =
-    "Values are in the book's units (declared in modelDescription.xml with their SI \
-    factors); angles in rad are displayed in degrees. With <code>initial.trim_at_start</code> \
-    on (the default) the aircraft is trimmed wings-level at the initial condition during \
-    initialization; inputs the master has not set take the trimmed controls, which are \
-    also output as <code>trim.*</code>. The flight ends (fmi2DoStep returns fmi2Discard, \
-    fmi2Terminated is true, fmi2LastSuccessfulTime the end time) on ground contact and, if \
-    <code>solver.stop_on_envelope_exit</code> is on, on leaving the data envelope.";
-
-const AUTOPILOT_ABOUT: &str = "A discrete controller sampled every <code>sample_time_s</code>. \
-    fmi2DoStep(t_k, dt) samples the inputs as set at t_k and computes the commands, which are \
-    output from t_k+1 (one sample of computational delay, no direct feedthrough; before the \
-    first step the outputs are the trim feed-forward); a step of n samples holds the inputs. The feed-forward is the F-16 trimmed wings-level at <code>trim.*</code>; inputs the \
-    master has not set take the trimmed values (measurements) and the trim condition (commands).";
-
-/// `documentation/index.html`: the variable table.
-pub fn documentation(m: &Model) -> String {
-    let mut rows = String::new();
-    for v in &m.variables {
-        let causality = match v.causality {
-            Causality::Parameter => "parameter",
-            Causality::Input => "input",
-            Causality::Output => "output",
-        };
-        let start = match v.start {
-            Start::None => String::new(),
-            Start::Real(x) => x.to_string(),
-            Start::Integer(x) => x.to_string(),
-            Start::Boolean(x) => x.to_string(),
-            Start::String(x) => format!("\"{x}\""),
-        };
-        rows += &format!(
-            "<tr><td>{}</td><td><code>{}</code></td><td>{causality}</td><td>{}</td><td>{}</td><td>{}</td></tr>\n",
-            v.vr,
-            esc(&v.name),
-            esc(v.unit.unwrap_or("")),
-            esc(&start),
-            esc(&v.description)
-        );
-    }
-    let about = match m.kind {
-        Kind::Autopilot => AUTOPILOT_ABOUT,
-        Kind::F16 | Kind::Transport | Kind::F16Round => AIRCRAFT_ABOUT,
-    };
-    format!(
-        "<!DOCTYPE html>\n<html><head><meta charset=\"utf-8\"><title>{id}</title></head><body>\n\
-         <h1>{id} — acsim FMI 2.0 Co-Simulation FMU</h1>\n<p>{desc}</p>\n<p>{about}</p>\n\
-         <p>GUID {guid}</p>\n<table border=\"1\">\n<tr><th>vr</th><th>name</th><th>causality</th>\
-         <th>unit</th><th>start</th><th>description</th></tr>\n{rows}</table>\n</body></html>\n",
-        id = m.identifier,
-        desc = esc(m.description),
-        guid = m.guid,
-    )
-}
-
 /// Write `<out_dir>/<modelIdentifier>.fmu` for model `m` with the shared library at `lib`.
-pub fn write_fmu(m: &Model, lib: &Path, out_dir: &Path) -> io::Result<std::path::PathBuf> {
+pub fn write_fmu(m: &dyn Packaged, lib: &Path, out_dir: &Path) -> io::Result<std::path::PathBuf> {
     let so = std::fs::read(lib)
         .map_err(|e| io::Error::new(e.kind(), format!("{}: {e}", lib.display())))?;
-    let doc = documentation(m);
-    let bin_name = format!("binaries/linux64/{}.so", m.identifier);
+    let doc = m.documentation();
+    let bin_name = format!("binaries/linux64/{}.so", m.identifier());
     let bytes = zip(&[
         Entry {
             name: "modelDescription.xml",
-            data: m.xml.as_bytes(),
+            data: m.xml().as_bytes(),
             mode: 0o644,
         },
         Entry {
@@ -163,7 +129,7 @@ pub fn write_fmu(m: &Model, lib: &Path, out_dir: &Path) -> io::Result<std::path:
         },
     ])?;
     std::fs::create_dir_all(out_dir)?;
-    let path = out_dir.join(format!("{}.fmu", m.identifier));
+    let path = out_dir.join(format!("{}.fmu", m.identifier()));
     std::fs::write(&path, bytes)?;
     Ok(path)
 }

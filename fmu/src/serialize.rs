@@ -16,7 +16,7 @@
 use acsim::{Event, EventKind};
 use thiserror::Error;
 
-use crate::state_machine::State;
+use crate::fmi2::state_machine::State;
 
 /// Magic bytes at the start of a serialized state.
 pub const MAGIC: [u8; 8] = *b"ACSIMFMU";

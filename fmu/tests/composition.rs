@@ -11,12 +11,12 @@ use acsim::autopilot::{Autopilot, AutopilotInputs, AutopilotState};
 use acsim::trim::{trim, TrimOptions, TrimTarget};
 use acsim::{Aircraft, F16};
 use acsim_fmu::export::*;
-use acsim_fmu::ffi::*;
+use acsim_fmu::fmi2::ffi::*;
 use common::Fmu;
 
 const DT: f64 = 0.02;
 
-use acsim_fmu::system::{reference_loop, SystemParams, CONNECTIONS};
+use acsim_fmu::models::system::{reference_loop, SystemParams, CONNECTIONS};
 
 fn update_connections(f16: &Fmu, ap: &Fmu, reversed: bool) {
     let mut order: Vec<_> = CONNECTIONS.to_vec();

@@ -8,8 +8,8 @@ mod common;
 use acsim::trim::{trim, TrimOptions, TrimTarget};
 use acsim::{Aircraft, SimConfig, Simulation, Transport, F16};
 use acsim_fmu::export::*;
-use acsim_fmu::ffi::*;
-use acsim_fmu::model_description::LOG_CATEGORIES;
+use acsim_fmu::fmi2::ffi::*;
+use acsim_fmu::fmi2::logger::LOG_CATEGORIES;
 use common::Fmu;
 
 const DT: f64 = 0.01;

@@ -10,7 +10,7 @@ use acsim::trim::{trim, TrimOptions, TrimTarget};
 use acsim::turbulence::{Dryden, Severity};
 use acsim::{SimConfig, Simulation, F16};
 use acsim_fmu::export::*;
-use acsim_fmu::ffi::*;
+use acsim_fmu::fmi2::ffi::*;
 use common::Fmu;
 
 const DT: f64 = 0.01;

@@ -3,7 +3,7 @@
 
 use core::mem::{align_of, offset_of, size_of};
 
-use acsim_fmu::ffi::*;
+use acsim_fmu::fmi2::ffi::*;
 use fmi::fmi2::binding as h;
 
 #[test]

@@ -6,7 +6,7 @@
 
 use std::process::ExitCode;
 
-use acsim_fmu::system::{parse_commands, reference_loop, trajectory_csv, SystemParams};
+use acsim_fmu::models::system::{parse_commands, reference_loop, trajectory_csv, SystemParams};
 
 fn run() -> Result<(), String> {
     let mut p = SystemParams::default();

@@ -50,9 +50,9 @@ fn main() -> ExitCode {
         eprintln!("package-fmu: {}: {e}", lib.display());
         return ExitCode::FAILURE;
     }
-    for m in acsim_fmu::model_description::all() {
-        match acsim_fmu::package::write_fmu(m, &lib, &out) {
-            Ok(p) => println!("wrote {} (GUID {})", p.display(), m.guid),
+    for m in acsim_fmu::models::all() {
+        match acsim_fmu::package::write_fmu(m.model, &lib, &out) {
+            Ok(p) => println!("wrote {} (GUID {})", p.display(), m.model.guid()),
             Err(e) => {
                 eprintln!("package-fmu: {e}");
                 return ExitCode::FAILURE;
@@ -73,7 +73,7 @@ extern "C" {
 /// Load the library and instantiate each model with its GUID: a stale library (built from
 /// another variable table) returns NULL and is refused.
 fn check_library(lib: &std::path::Path) -> Result<(), String> {
-    use acsim_fmu::ffi::*;
+    use acsim_fmu::fmi2::ffi::*;
     use std::ffi::CString;
     let path = CString::new(lib.as_os_str().as_encoded_bytes()).map_err(|e| e.to_string())?;
     // SAFETY: loading our own library (RTLD_NOW = 2) and calling its FMI functions with valid
@@ -104,8 +104,8 @@ fn check_library(lib: &std::path::Path) -> Result<(), String> {
             std::mem::transmute::<*mut std::ffi::c_void, Inst>(i),
             std::mem::transmute::<*mut std::ffi::c_void, Free>(f),
         );
-        for m in acsim_fmu::model_description::all() {
-            let guid = CString::new(m.guid.as_str()).expect("no NUL");
+        for m in acsim_fmu::models::all() {
+            let guid = CString::new(m.model.guid()).expect("no NUL");
             let c = inst(
                 c"package-fmu".as_ptr(),
                 FMI2_CO_SIMULATION,
@@ -116,7 +116,7 @@ fn check_library(lib: &std::path::Path) -> Result<(), String> {
                 0,
             );
             if c.is_null() {
-                return Err(format!("rejects the {} GUID {}: the library is stale, rebuild it with `cargo build --release -p acsim-fmu --features rerun`", m.identifier, m.guid));
+                return Err(format!("rejects the {} GUID {}: the library is stale, rebuild it with `cargo build --release -p acsim-fmu --features rerun`", m.model.identifier(), m.model.guid()));
             }
             free(c);
         }

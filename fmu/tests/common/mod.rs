@@ -5,8 +5,9 @@
 use std::ffi::{c_char, c_void, CStr, CString};
 use std::sync::Mutex;
 
+use acsim::VarInfo;
 use acsim_fmu::export::*;
-use acsim_fmu::ffi::*;
+use acsim_fmu::fmi2::ffi::*;
 use acsim_fmu::Model;
 
 /// A message received by [`collect_logger`].
@@ -76,10 +77,28 @@ pub fn collect_logger() -> Fmi2CallbackLogger {
     })
 }
 
+/// What the tests read of a model's variable table, whatever its binding type.
+#[derive(Debug, Clone)]
+pub struct Names {
+    /// (name, value reference) of every variable.
+    pub variables: Vec<(String, u32)>,
+    /// The core's states.
+    pub states: &'static [VarInfo],
+}
+
+impl Names {
+    fn of<B>(m: &Model<B>) -> Names {
+        Names {
+            variables: m.variables.iter().map(|v| (v.name.clone(), v.vr)).collect(),
+            states: m.states,
+        }
+    }
+}
+
 /// One instance, freed on drop.
 pub struct Fmu {
     pub c: Fmi2Component,
-    pub model: &'static Model,
+    pub model: Names,
     pub messages: Box<Messages>,
     _callbacks: Box<Fmi2CallbackFunctions>,
 }
@@ -89,12 +108,12 @@ unsafe impl Send for Fmu {}
 
 impl Fmu {
     /// Instantiate `model` (Co-Simulation) with the collecting logger.
-    pub fn new(model: &'static Model, logging_on: bool) -> Fmu {
+    pub fn new<B>(model: &'static Model<B>, logging_on: bool) -> Fmu {
         Fmu::with_guid(model, &model.guid, logging_on).expect("fmi2Instantiate returned NULL")
     }
 
     /// Instantiate with an explicit GUID (NULL → None).
-    pub fn with_guid(model: &'static Model, guid: &str, logging_on: bool) -> Option<Fmu> {
+    pub fn with_guid<B>(model: &'static Model<B>, guid: &str, logging_on: bool) -> Option<Fmu> {
         let messages: Box<Messages> = Box::default();
         let callbacks = Box::new(Fmi2CallbackFunctions {
             logger: collect_logger(),
@@ -118,7 +137,7 @@ impl Fmu {
         };
         (!c.is_null()).then_some(Fmu {
             c,
-            model,
+            model: Names::of(model),
             messages,
             _callbacks: callbacks,
         })
@@ -129,9 +148,9 @@ impl Fmu {
         self.model
             .variables
             .iter()
-            .find(|v| v.name == name)
+            .find(|v| v.0 == name)
             .unwrap_or_else(|| panic!("no variable {name}"))
-            .vr
+            .1
     }
 
     pub fn set_real(&self, names: &[&str], values: &[f64]) -> Fmi2Status {

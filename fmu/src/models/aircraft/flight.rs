@@ -1,218 +1,21 @@
 //! An aircraft as an FMU model: the core's `Simulation` flown from the variable table
 //! (trim at start, actuators, wind, turbulence, stepping, recording, saved images).
 
-use acsim::actuator::Actuator;
-use acsim::round_earth::RoundEarth;
-use acsim::trim::{Trim, TrimKind, TrimOptions, TrimTarget};
 use acsim::turbulence::{Dryden, Severity};
-use acsim::{
-    Aircraft, Derivatives, EnvelopePolicy, InertiaForm, Integrator, SimConfig, SimSnapshot,
-    Simulation, StateVector, StepStatus, Transport, TransportConfig, F16,
-};
+use acsim::{Derivatives, SimSnapshot, Simulation, StateVector, StepStatus};
 
+use super::fmu_aircraft::FmuAircraft;
+use super::table::{AircraftBinding, AircraftParam};
 use crate::error::FmuError;
-use crate::ffi::Fmi2Status;
-use crate::logger::{Category, Logger};
+use crate::fmi2::ffi::Fmi2Status;
+use crate::fmi2::logger::{Category, Logger};
 use crate::model::{FmuModel, Params, Stepped};
-use crate::model_description::{self, Model};
+use crate::model_description::Model;
 use crate::serialize::{Image, Value};
-use crate::variables::{Binding, Param, Variable};
+use crate::variables::Variable;
 
-impl Params<'_> {
-    /// The simulation settings.
-    pub fn sim_config(&self) -> SimConfig {
-        SimConfig {
-            integrator: match self.int(Param::Integrator) {
-                0 => Integrator::Euler,
-                1 => Integrator::Rk2,
-                3 => Integrator::RK45_DEFAULT,
-                _ => Integrator::Rk4,
-            },
-            max_step_s: self.real(Param::InternalStep),
-            envelope_policy: if self.bool(Param::StopOnEnvelopeExit) {
-                EnvelopePolicy::Stop
-            } else {
-                EnvelopePolicy::Report
-            },
-            ground_alt_ft: Some(self.real(Param::GroundAlt)),
-        }
-    }
-
-    /// The trim condition.
-    pub fn trim_target(&self) -> TrimTarget {
-        TrimTarget {
-            vt_fps: self.real(Param::Vt),
-            alt_ft: self.real(Param::Alt),
-            gamma_rad: self.real(Param::Gamma),
-            psi_rad: self.real(Param::Heading),
-            kind: TrimKind::WingsLevel,
-        }
-    }
-
-    /// The turbulence severity parameter (0 none, 1 light, 2 moderate, 3 severe).
-    pub fn severity(&self) -> Severity {
-        match self.int(Param::TurbulenceSeverity) {
-            1 => Severity::Light,
-            2 => Severity::Moderate,
-            3 => Severity::Severe,
-            _ => Severity::None,
-        }
-    }
-}
-
-/// Trim a flat-Earth aircraft at the parameters' condition.
-fn trim_at<A: Trim>(a: &A, p: &Params) -> Result<(A::State, A::Controls), String> {
-    let t = acsim::trim(a, &p.trim_target(), &TrimOptions::default())
-        .map_err(|e| format!("trim at the initial condition failed: {e}"))?;
-    Ok((t.state, t.controls))
-}
-
-/// An aircraft the FMU can fly: its model, and how parameters make the aircraft, its trim
-/// and its untrimmed initial state.
-pub trait FmuAircraft: Aircraft + 'static {
-    /// The model (variable table, GUID, description).
-    fn model() -> &'static Model;
-    /// The aircraft for the parameters.
-    fn from_params(p: &Params) -> Result<Self, String>;
-    /// The initial state when not trimming.
-    fn untrimmed_state(p: &Params) -> Result<Self::State, String>;
-    /// The trimmed state and controls at the parameters' initial condition.
-    fn trimmed(&self, p: &Params) -> Result<(Self::State, Self::Controls), String>;
-    /// The same aircraft in a steady wind `[north, east, down]`, ft/s.
-    fn with_wind(self, wind_ned_fps: [f64; 3]) -> Result<Self, String>;
-    /// The actuators selected by the `aircraft.actuators` parameter (none if it has none).
-    fn actuators(&self) -> Vec<Option<Actuator>> {
-        Vec::new()
-    }
-    /// The wingspan the Dryden angular gusts use, ft (`None`: no turbulence parameters).
-    fn span_ft(&self) -> Option<f64> {
-        None
-    }
-}
-
-impl FmuAircraft for F16 {
-    fn model() -> &'static Model {
-        model_description::f16()
-    }
-    fn from_params(p: &Params) -> Result<F16, String> {
-        let form = if p.int(Param::InertiaForm) == 1 {
-            InertiaForm::Exact
-        } else {
-            InertiaForm::PublishedRounded
-        };
-        Ok(F16::new()
-            .with_xcg(p.real(Param::Xcg))
-            .map_err(|e| e.to_string())?
-            .with_inertia(form))
-    }
-    fn with_wind(self, wind_ned_fps: [f64; 3]) -> Result<F16, String> {
-        self.with_wind_ned_fps(wind_ned_fps)
-            .map_err(|e| e.to_string())
-    }
-    fn untrimmed_state(p: &Params) -> Result<[f64; 13], String> {
-        Ok(flat_untrimmed(p))
-    }
-    fn trimmed(&self, p: &Params) -> Result<([f64; 13], [f64; 4]), String> {
-        trim_at(self, p)
-    }
-    fn actuators(&self) -> Vec<Option<Actuator>> {
-        acsim::actuator::f16_actuators()
-    }
-    fn span_ft(&self) -> Option<f64> {
-        Some(self.data().constants.span_ft)
-    }
-}
-
-impl FmuAircraft for Transport {
-    fn model() -> &'static Model {
-        model_description::transport()
-    }
-    fn from_params(p: &Params) -> Result<Transport, String> {
-        let config = if p.int(Param::Configuration) == 1 {
-            TransportConfig::Landing
-        } else {
-            TransportConfig::Clean
-        };
-        Ok(Transport::new()
-            .with_xcg(p.real(Param::Xcg))
-            .map_err(|e| e.to_string())?
-            .with_config(config))
-    }
-    fn with_wind(self, wind_ned_fps: [f64; 3]) -> Result<Transport, String> {
-        self.with_wind_ned_fps(wind_ned_fps)
-            .map_err(|e| e.to_string())
-    }
-    fn untrimmed_state(p: &Params) -> Result<[f64; 6], String> {
-        let alpha = p.real(Param::Alpha);
-        Ok([
-            p.real(Param::Vt),
-            alpha,
-            p.real(Param::Gamma) + alpha,
-            0.0,
-            p.real(Param::Alt),
-            0.0,
-        ])
-    }
-    fn trimmed(&self, p: &Params) -> Result<([f64; 6], [f64; 2]), String> {
-        trim_at(self, p)
-    }
-}
-
-/// The F-16's 13-state flat-Earth initial state when not trimming.
-fn flat_untrimmed(p: &Params) -> [f64; 13] {
-    let alpha = p.real(Param::Alpha);
-    let mut x = [0.0; 13];
-    x[0] = p.real(Param::Vt);
-    x[1] = alpha;
-    x[4] = p.real(Param::Gamma) + alpha;
-    x[5] = p.real(Param::Heading);
-    x[11] = p.real(Param::Alt);
-    x[12] = p.real(Param::Power);
-    x
-}
-
-/// The F-16 over the round, rotating Earth (`F16Round.fmu`). Initialization places the
-/// flat-Earth state (trimmed or not) at `initial.lat_deg`, `initial.lon_deg` with
-/// `RoundEarth::state_from_flat` (Earth angle 0): the flat trim is a trim relative to the
-/// local air, so the round-Earth flight starts close to, not exactly at, equilibrium (the
-/// Coriolis and curvature terms are not trimmed out).
-impl FmuAircraft for RoundEarth<F16> {
-    fn model() -> &'static Model {
-        model_description::f16_round()
-    }
-    fn from_params(p: &Params) -> Result<Self, String> {
-        Ok(RoundEarth::new(<F16 as FmuAircraft>::from_params(p)?))
-    }
-    fn with_wind(self, wind_ned_fps: [f64; 3]) -> Result<Self, String> {
-        let terms = self.terms();
-        let f16 = self.airframe().clone().with_wind(wind_ned_fps)?;
-        Ok(RoundEarth::with_terms(f16, terms))
-    }
-    fn untrimmed_state(p: &Params) -> Result<[f64; 15], String> {
-        let f16 = <F16 as FmuAircraft>::from_params(p)?;
-        RoundEarth::new(f16)
-            .state_from_flat(
-                &flat_untrimmed(p),
-                p.real(Param::Lat),
-                p.real(Param::Lon),
-                0.0,
-            )
-            .map_err(|e| e.to_string())
-    }
-    fn trimmed(&self, p: &Params) -> Result<([f64; 15], [f64; 4]), String> {
-        let (x, u) = trim_at(self.airframe(), p)?;
-        let x = self
-            .state_from_flat(&x, p.real(Param::Lat), p.real(Param::Lon), 0.0)
-            .map_err(|e| e.to_string())?;
-        Ok((x, u))
-    }
-    fn actuators(&self) -> Vec<Option<Actuator>> {
-        acsim::actuator::f16_actuators()
-    }
-    fn span_ft(&self) -> Option<f64> {
-        Some(self.airframe().data().constants.span_ft)
-    }
-}
+/// The stored values of an aircraft FMU.
+type P<'a> = Params<'a, AircraftBinding>;
 
 /// A flight of aircraft `A`: the simulation, the trimmed controls and the recorder.
 pub struct Flight<A: FmuAircraft> {
@@ -239,16 +42,16 @@ fn input_vrs<A: FmuAircraft>() -> Vec<usize> {
             model
                 .variables
                 .iter()
-                .position(|v| v.binding == Binding::Control(c))
+                .position(|v| v.binding == AircraftBinding::Control(c))
                 .expect("an input per control")
         })
         .collect()
 }
 
-fn store_wind(p: &Params) -> [f64; 3] {
+fn store_wind(p: &P) -> [f64; 3] {
     let mut w = [0.0; 3];
-    for (i, v) in p.model.variables.iter().enumerate() {
-        if let Binding::Wind(k) = v.binding {
+    for (i, v) in p.model().variables.iter().enumerate() {
+        if let AircraftBinding::Wind(k) = v.binding {
             let x = p.real_at(i);
             if x.is_finite() {
                 w[k] = x;
@@ -258,7 +61,7 @@ fn store_wind(p: &Params) -> [f64; 3] {
     w
 }
 
-fn store_controls<A: FmuAircraft>(p: &Params, input_vr: &[usize]) -> A::Controls {
+fn store_controls<A: FmuAircraft>(p: &P, input_vr: &[usize]) -> A::Controls {
     let mut u = A::Controls::zeros();
     for (c, &vr) in input_vr.iter().enumerate() {
         let x = p.real_at(vr);
@@ -270,14 +73,14 @@ fn store_controls<A: FmuAircraft>(p: &Params, input_vr: &[usize]) -> A::Controls
 }
 
 /// Put the parameter-selected actuators and turbulence on a new simulation.
-fn equip<A: FmuAircraft>(sim: &mut Simulation<A>, p: &Params) -> Result<(), String> {
-    if p.bool(Param::Actuators) {
+fn equip<A: FmuAircraft>(sim: &mut Simulation<A>, p: &P) -> Result<(), String> {
+    if p.bool(AircraftParam::Actuators) {
         let act = sim.aircraft().actuators();
         sim.set_actuators(act).map_err(|e| e.to_string())?;
     }
     let severity = p.severity();
     if let (Some(span), true) = (sim.aircraft().span_ft(), severity != Severity::None) {
-        let seed = p.int(Param::TurbulenceSeed) as u32 as u64;
+        let seed = p.int(AircraftParam::TurbulenceSeed) as u32 as u64;
         let d = Dryden::new(severity, span, seed).map_err(|e| e.to_string())?;
         sim.set_turbulence(Some(d)).map_err(|e| e.to_string())?;
     }
@@ -321,8 +124,28 @@ impl<A: FmuAircraft> Flight<A> {
 }
 
 impl<A: FmuAircraft> FmuModel for Flight<A> {
-    fn model() -> &'static Model {
+    type Binding = AircraftBinding;
+
+    fn model() -> &'static Model<AircraftBinding> {
         A::model()
+    }
+
+    /// Without the `rerun` feature, a recording path is refused when it is set.
+    fn check_value(v: &Variable<AircraftBinding>, value: &Value) -> Result<(), String> {
+        #[cfg(not(feature = "rerun"))]
+        if let (AircraftBinding::Param(AircraftParam::RecordingPath), Value::String(s)) =
+            (v.binding, value)
+        {
+            if !s.is_empty() {
+                return Err(format!(
+                    "`{}`: this FMU was built without rerun support (feature `rerun`)",
+                    v.name
+                ));
+            }
+        }
+        #[cfg(feature = "rerun")]
+        let _ = (v, value);
+        Ok(())
     }
 
     /// Build the simulation from the parameters (trimming if asked). Inputs the master has
@@ -339,7 +162,7 @@ impl<A: FmuAircraft> FmuModel for Flight<A> {
             .and_then(|a| a.with_wind(store_wind(&p)))
             .map_err(init)?;
         let config = p.sim_config();
-        let (state, trim) = if p.bool(Param::TrimAtStart) {
+        let (state, trim) = if p.bool(AircraftParam::TrimAtStart) {
             aircraft.trimmed(&p).map_err(init)?
         } else {
             (
@@ -369,10 +192,10 @@ impl<A: FmuAircraft> FmuModel for Flight<A> {
         })
     }
 
-    fn start(&mut self, p: &Params, log: &Logger) -> Result<String, FmuError> {
+    fn start(&mut self, p: &P, log: &Logger) -> Result<String, FmuError> {
         #[cfg(feature = "rerun")]
         {
-            let path = p.string(Param::RecordingPath).to_owned();
+            let path = p.string(AircraftParam::RecordingPath).to_owned();
             if !path.is_empty() {
                 use acsim::recording::{save, LiveRecorder, RecordOptions};
                 let rec = save(&path, "acsim-fmu")
@@ -407,17 +230,17 @@ impl<A: FmuAircraft> FmuModel for Flight<A> {
 
     fn set_inputs(
         &mut self,
-        p: &Params,
+        p: &P,
         changed: &[u32],
         function: &'static str,
     ) -> Result<(), FmuError> {
-        let vars = &p.model.variables;
+        let vars = &p.model().variables;
         let wind_changed = changed
             .iter()
-            .any(|&r| matches!(vars[r as usize].binding, Binding::Wind(_)));
+            .any(|&r| matches!(vars[r as usize].binding, AircraftBinding::Wind(_)));
         let controls_changed = changed
             .iter()
-            .any(|&r| matches!(vars[r as usize].binding, Binding::Control(_)));
+            .any(|&r| matches!(vars[r as usize].binding, AircraftBinding::Control(_)));
         let bad = |problem: String| FmuError::InvalidArgument { function, problem };
         if wind_changed {
             let moved = self
@@ -440,27 +263,32 @@ impl<A: FmuAircraft> FmuModel for Flight<A> {
         Ok(())
     }
 
-    fn output(&mut self, v: &Variable, _p: &Params) -> Result<f64, FmuError> {
+    fn output(&mut self, v: &Variable<AircraftBinding>, _p: &P) -> Result<f64, FmuError> {
         Ok(match v.binding {
-            Binding::State(i) => self.sim.state().as_slice()[i],
-            Binding::StateDeg(i) => self.sim.state().as_slice()[i].to_degrees(),
-            Binding::Output(i) => self.derivatives()?.outputs.as_slice()[i],
-            Binding::TrimControl(i) => self.trim.as_slice()[i],
-            Binding::Surface(i) => self.sim.surfaces().as_slice()[i],
+            AircraftBinding::State(i) => self.sim.state().as_slice()[i],
+            AircraftBinding::StateDeg(i) => self.sim.state().as_slice()[i].to_degrees(),
+            AircraftBinding::Output(i) => self.derivatives()?.outputs.as_slice()[i],
+            AircraftBinding::TrimControl(i) => self.trim.as_slice()[i],
+            AircraftBinding::Surface(i) => self.sim.surfaces().as_slice()[i],
             _ => f64::NAN,
         })
     }
 
-    fn output_derivative(&mut self, v: &Variable) -> Result<Option<f64>, FmuError> {
+    fn output_derivative(
+        &mut self,
+        v: &Variable<AircraftBinding>,
+    ) -> Result<Option<f64>, FmuError> {
         Ok(match v.binding {
-            Binding::State(i) => Some(self.derivatives()?.state_dot.as_slice()[i]),
-            Binding::StateDeg(i) => Some(self.derivatives()?.state_dot.as_slice()[i].to_degrees()),
-            Binding::TrimControl(_) => Some(0.0),
+            AircraftBinding::State(i) => Some(self.derivatives()?.state_dot.as_slice()[i]),
+            AircraftBinding::StateDeg(i) => {
+                Some(self.derivatives()?.state_dot.as_slice()[i].to_degrees())
+            }
+            AircraftBinding::TrimControl(_) => Some(0.0),
             _ => None,
         })
     }
 
-    fn step(&mut self, h_s: f64, _p: &Params, log: &Logger) -> Result<Stepped, FmuError> {
+    fn step(&mut self, h_s: f64, _p: &P, log: &Logger) -> Result<Stepped, FmuError> {
         let n_events = self.sim.events().len();
         let status = self.sim.step(h_s).map_err(FmuError::Step)?;
         self.cache = None;
@@ -501,7 +329,7 @@ impl<A: FmuAircraft> FmuModel for Flight<A> {
         }
     }
 
-    fn restore(p: &Params, s: &Image) -> Result<Self, String> {
+    fn restore(p: &P, s: &Image) -> Result<Self, String> {
         let vec = |v: &[f64], what| format!("{what} has {} values", v.len());
         let state = A::State::from_slice(&s.state).ok_or_else(|| vec(&s.state, "state"))?;
         let controls =

@@ -30,233 +30,16 @@ use acsim::f16_model::out;
 use acsim::trim::{TrimKind, TrimOptions, TrimTarget};
 use acsim::{Aircraft, F16};
 
+use super::table::{autopilot, gain_mut, AutopilotBinding, AutopilotParam, GAINS};
 use crate::error::FmuError;
-use crate::logger::Logger;
+use crate::fmi2::logger::Logger;
 use crate::model::{FmuModel, Params, Stepped};
-use crate::model_description::{self, Model};
+use crate::model_description::Model;
 use crate::serialize::{Image, Value};
-use crate::variables::{Binding, Param, Variable};
+use crate::variables::Variable;
 
-/// One real gain: its name (the `AutopilotGains` field), unit and description.
-#[derive(Debug, Clone, Copy)]
-pub struct GainInfo {
-    /// Field name.
-    pub name: &'static str,
-    /// Unit (a key of `variables::UNITS`; `None` for ratios).
-    pub unit: Option<&'static str>,
-    /// Description.
-    pub description: &'static str,
-}
-
-const fn gain(
-    name: &'static str,
-    unit: Option<&'static str>,
-    description: &'static str,
-) -> GainInfo {
-    GainInfo {
-        name,
-        unit,
-        description,
-    }
-}
-
-/// The real fields of `AutopilotGains`, each an FMU parameter `gain.<name>`.
-pub const GAINS: [GainInfo; 18] = [
-    gain(
-        "k_alpha",
-        None,
-        "elevator per alpha deviation from trim, deg/deg",
-    ),
-    gain(
-        "kp_q_s",
-        Some("s"),
-        "elevator per pitch-rate error, deg per deg/s",
-    ),
-    gain(
-        "ki_q",
-        None,
-        "elevator per integrated pitch-rate error, deg per deg",
-    ),
-    gain(
-        "k_gamma_ps",
-        Some("1/s"),
-        "pitch-rate command per flight-path error",
-    ),
-    gain(
-        "dn_max_g",
-        Some("g"),
-        "limit on the incremental load factor the pitch-rate command may ask for",
-    ),
-    gain(
-        "kp_alt_ps",
-        Some("1/s"),
-        "climb-rate command per altitude error",
-    ),
-    gain(
-        "ki_alt_ps2",
-        Some("1/s^2"),
-        "climb-rate command per integrated altitude error",
-    ),
-    gain("hdot_max_fps", Some("ft/s"), "climb-rate command limit"),
-    gain(
-        "k_heading_ps",
-        Some("1/s"),
-        "turn rate commanded per heading error",
-    ),
-    gain("bank_max_deg", Some("deg"), "bank-command limit"),
-    gain("k_phi", None, "aileron per bank-angle error, deg/deg"),
-    gain("k_p_s", Some("s"), "aileron per roll rate, deg per deg/s"),
-    gain(
-        "k_r_s",
-        Some("s"),
-        "rudder per washed-out yaw rate, deg per deg/s",
-    ),
-    gain(
-        "washout_tau_s",
-        Some("s"),
-        "yaw-damper washout time constant",
-    ),
-    gain("k_beta", None, "rudder per sideslip, deg/deg"),
-    gain("kp_vt_per_fps", Some("s/ft"), "throttle per airspeed error"),
-    gain(
-        "ki_vt_per_ft",
-        Some("1/ft"),
-        "throttle per integrated airspeed error",
-    ),
-    gain(
-        "qbar_ref_psf",
-        Some("lbf/ft^2"),
-        "dynamic pressure at which the gains were designed",
-    ),
-];
-
-/// The field of `g` that gain `i` names.
-pub fn gain_mut(g: &mut AutopilotGains, i: usize) -> &mut f64 {
-    let fields: [&mut f64; 18] = [
-        &mut g.k_alpha,
-        &mut g.kp_q_s,
-        &mut g.ki_q,
-        &mut g.k_gamma_ps,
-        &mut g.dn_max_g,
-        &mut g.kp_alt_ps,
-        &mut g.ki_alt_ps2,
-        &mut g.hdot_max_fps,
-        &mut g.k_heading_ps,
-        &mut g.bank_max_deg,
-        &mut g.k_phi,
-        &mut g.k_p_s,
-        &mut g.k_r_s,
-        &mut g.washout_tau_s,
-        &mut g.k_beta,
-        &mut g.kp_vt_per_fps,
-        &mut g.ki_vt_per_ft,
-        &mut g.qbar_ref_psf,
-    ];
-    fields.into_iter().nth(i).expect("gain index below 18")
-}
-
-/// The default value of gain `i`.
-pub fn default_gain(i: usize) -> f64 {
-    *gain_mut(&mut AutopilotGains::default(), i)
-}
-
-/// One input: its FMU name, unit and description.
-#[derive(Debug, Clone, Copy)]
-pub struct InputInfo {
-    /// FMU variable name. The measurements are `measured.<x>` where the F-16 FMU outputs
-    /// `state.<x>` (or `output.an_g`): connect `state.vt_fps → measured.vt_fps`, ….
-    pub name: &'static str,
-    /// Unit.
-    pub unit: Option<&'static str>,
-    /// Description.
-    pub description: &'static str,
-}
-
-const fn input(
-    name: &'static str,
-    unit: Option<&'static str>,
-    description: &'static str,
-) -> InputInfo {
-    InputInfo {
-        name,
-        unit,
-        description,
-    }
-}
-
-/// Index of the first command among [`INPUTS`].
-pub const FIRST_COMMAND: usize = 11;
-
-/// The inputs, in `AutopilotInputs` field order: 11 measurements, then 3 commands.
-pub const INPUTS: [InputInfo; 14] = [
-    input(
-        "measured.vt_fps",
-        Some("ft/s"),
-        "true airspeed (F-16 FMU: state.vt_fps)",
-    ),
-    input(
-        "measured.alpha_rad",
-        Some("rad"),
-        "angle of attack (state.alpha_rad)",
-    ),
-    input(
-        "measured.beta_rad",
-        Some("rad"),
-        "sideslip (state.beta_rad)",
-    ),
-    input(
-        "measured.phi_rad",
-        Some("rad"),
-        "roll angle (state.phi_rad)",
-    ),
-    input(
-        "measured.theta_rad",
-        Some("rad"),
-        "pitch angle (state.theta_rad)",
-    ),
-    input("measured.psi_rad", Some("rad"), "heading (state.psi_rad)"),
-    input("measured.p_rps", Some("rad/s"), "roll rate (state.p_rps)"),
-    input("measured.q_rps", Some("rad/s"), "pitch rate (state.q_rps)"),
-    input("measured.r_rps", Some("rad/s"), "yaw rate (state.r_rps)"),
-    input("measured.alt_ft", Some("ft"), "altitude (state.alt_ft)"),
-    input(
-        "measured.an_g",
-        Some("g"),
-        "normal load factor, monitored only (output.an_g)",
-    ),
-    input("alt_cmd_ft", Some("ft"), "commanded altitude"),
-    input(
-        "heading_cmd_deg",
-        Some("deg"),
-        "commanded heading (any value: the error is wrapped to +-180 deg)",
-    ),
-    input("vt_cmd_fps", Some("ft/s"), "commanded true airspeed"),
-];
-
-/// The outputs, in `AutopilotOutputs` field order; named after the F-16 FMU's inputs
-/// (`command.throttle → input.throttle`, …).
-pub const OUTPUTS: [InputInfo; 4] = [
-    input(
-        "command.throttle",
-        None,
-        "throttle command, 0..1 (F-16 FMU: input.throttle)",
-    ),
-    input(
-        "command.elevator_deg",
-        Some("deg"),
-        "elevator command, +-25 deg (input.elevator_deg)",
-    ),
-    input(
-        "command.aileron_deg",
-        Some("deg"),
-        "aileron command, +-21.5 deg (input.aileron_deg)",
-    ),
-    input(
-        "command.rudder_deg",
-        Some("deg"),
-        "rudder command, +-30 deg (input.rudder_deg)",
-    ),
-];
+/// The stored values of the autopilot FMU.
+type P<'a> = Params<'a, AutopilotBinding>;
 
 fn outputs_array(o: &AutopilotOutputs) -> [f64; 4] {
     [o.throttle, o.elevator_deg, o.aileron_deg, o.rudder_deg]
@@ -273,13 +56,13 @@ pub fn feed_forward_outputs(ff: &TrimFeedForward) -> AutopilotOutputs {
 }
 
 /// The gains the parameters select.
-pub fn gains(p: &Params) -> AutopilotGains {
+pub fn gains(p: &P) -> AutopilotGains {
     let mut g = AutopilotGains::default();
     for i in 0..GAINS.len() {
-        *gain_mut(&mut g, i) = p.real(Param::Gain(i));
+        *gain_mut(&mut g, i) = p.real(AutopilotParam::Gain(i));
     }
-    g.schedule_qbar = p.bool(Param::ScheduleQbar);
-    g.anti_windup = p.bool(Param::AntiWindup);
+    g.schedule_qbar = p.bool(AutopilotParam::ScheduleQbar);
+    g.anti_windup = p.bool(AutopilotParam::AntiWindup);
     g
 }
 
@@ -295,11 +78,11 @@ pub struct Controller {
 }
 
 fn input_vrs() -> [usize; 14] {
-    let m = model_description::autopilot();
+    let m = autopilot();
     core::array::from_fn(|i| {
         m.variables
             .iter()
-            .position(|v| v.binding == Binding::ApInput(i))
+            .position(|v| v.binding == AutopilotBinding::Input(i))
             .expect("a variable per autopilot input")
     })
 }
@@ -327,7 +110,7 @@ impl Controller {
         &self.outputs
     }
 
-    fn inputs(&self, p: &Params) -> AutopilotInputs {
+    fn inputs(&self, p: &P) -> AutopilotInputs {
         let u: [f64; 14] = core::array::from_fn(|i| p.real_at(self.input_vr[i]));
         AutopilotInputs {
             vt_fps: u[0],
@@ -349,8 +132,10 @@ impl Controller {
 }
 
 impl FmuModel for Controller {
-    fn model() -> &'static Model {
-        model_description::autopilot()
+    type Binding = AutopilotBinding;
+
+    fn model() -> &'static Model<AutopilotBinding> {
+        autopilot()
     }
 
     fn initialize(
@@ -361,19 +146,19 @@ impl FmuModel for Controller {
         let init = FmuError::Initialization;
         let p = Params::new(Self::model(), store);
         let f16 = F16::new()
-            .with_xcg(p.real(Param::TrimXcg))
+            .with_xcg(p.real(AutopilotParam::TrimXcg))
             .map_err(|e| init(e.to_string()))?;
         let target = TrimTarget {
-            vt_fps: p.real(Param::TrimVt),
-            alt_ft: p.real(Param::TrimAlt),
+            vt_fps: p.real(AutopilotParam::TrimVt),
+            alt_ft: p.real(AutopilotParam::TrimAlt),
             gamma_rad: 0.0,
-            psi_rad: p.real(Param::TrimHeading),
+            psi_rad: p.real(AutopilotParam::TrimHeading),
             kind: TrimKind::WingsLevel,
         };
         let tp = acsim::trim(&f16, &target, &TrimOptions::default())
             .map_err(|e| init(format!("trim for the feed-forward failed: {e}")))?;
         let ff = TrimFeedForward::from_trim(&tp);
-        let ap = Autopilot::new(p.real(Param::SampleTime), gains(&p), ff)
+        let ap = Autopilot::new(p.real(AutopilotParam::SampleTime), gains(&p), ff)
             .map_err(|e| init(e.to_string()))?;
         let an_g = f16
             .derivatives(&tp.state, &tp.controls)
@@ -419,7 +204,7 @@ impl FmuModel for Controller {
         })
     }
 
-    fn start(&mut self, _p: &Params, _log: &Logger) -> Result<String, FmuError> {
+    fn start(&mut self, _p: &P, _log: &Logger) -> Result<String, FmuError> {
         let o = self.outputs;
         Ok(format!(
             "autopilot initialized at t = {} s, sample time {} s; commands = [{}, {}, {}, {}]",
@@ -431,30 +216,32 @@ impl FmuModel for Controller {
         self.t0_s + self.samples as f64 * self.ap.dt_s
     }
 
-    fn set_inputs(
-        &mut self,
-        _p: &Params,
-        _changed: &[u32],
-        _f: &'static str,
-    ) -> Result<(), FmuError> {
+    fn set_inputs(&mut self, _p: &P, _changed: &[u32], _f: &'static str) -> Result<(), FmuError> {
         // Inputs are sampled in the next fmi2DoStep.
         Ok(())
     }
 
-    fn output(&mut self, v: &Variable, _p: &Params) -> Result<f64, FmuError> {
+    fn output(&mut self, v: &Variable<AutopilotBinding>, _p: &P) -> Result<f64, FmuError> {
         Ok(match v.binding {
-            Binding::ApOutput(i) => outputs_array(&self.outputs)[i],
-            Binding::ApState(i) => self.state.to_array()[i],
+            AutopilotBinding::Output(i) => outputs_array(&self.outputs)[i],
+            AutopilotBinding::State(i) => self.state.to_array()[i],
             _ => f64::NAN,
         })
     }
 
-    fn output_derivative(&mut self, v: &Variable) -> Result<Option<f64>, FmuError> {
+    fn output_derivative(
+        &mut self,
+        v: &Variable<AutopilotBinding>,
+    ) -> Result<Option<f64>, FmuError> {
         // The outputs are piecewise constant between samples.
-        Ok(matches!(v.binding, Binding::ApOutput(_) | Binding::ApState(_)).then_some(0.0))
+        Ok(matches!(
+            v.binding,
+            AutopilotBinding::Output(_) | AutopilotBinding::State(_)
+        )
+        .then_some(0.0))
     }
 
-    fn step(&mut self, h_s: f64, p: &Params, _log: &Logger) -> Result<Stepped, FmuError> {
+    fn step(&mut self, h_s: f64, p: &P, _log: &Logger) -> Result<Stepped, FmuError> {
         const F: &str = "fmi2DoStep";
         let dt = self.ap.dt_s;
         let n = (h_s / dt).round();
@@ -497,7 +284,7 @@ impl FmuModel for Controller {
         }
     }
 
-    fn restore(p: &Params, image: &Image) -> Result<Self, String> {
+    fn restore(p: &P, image: &Image) -> Result<Self, String> {
         let ff: [f64; 5] = image
             .trim
             .as_slice()
@@ -520,7 +307,7 @@ impl FmuModel for Controller {
             return Err(format!("non-finite value {x} in the controller state"));
         }
         let ap = Autopilot::new(
-            p.real(Param::SampleTime),
+            p.real(AutopilotParam::SampleTime),
             gains(p),
             TrimFeedForward {
                 throttle: ff[0],

@@ -4,8 +4,18 @@
 
 use std::ffi::CString;
 
-use crate::ffi::{Fmi2CallbackLogger, Fmi2ComponentEnvironment, Fmi2Status};
-use crate::model_description::LOG_CATEGORIES;
+use crate::fmi2::ffi::{Fmi2CallbackLogger, Fmi2ComponentEnvironment, Fmi2Status};
+
+/// The log categories every model declares in its model description (name, description), in
+/// [`Category`] order; the last, `logAll`, enables all of them.
+pub const LOG_CATEGORIES: [(&str, &str); 6] = [
+    ("logEvents", "flight events: trim result, envelope exits and re-entries, ground contact"),
+    ("logStatusWarning", "calls that return fmi2Warning"),
+    ("logStatusDiscard", "calls that return fmi2Discard (end of flight)"),
+    ("logStatusError", "calls that return fmi2Error (wrong call order, bad value reference, bad value, failed step)"),
+    ("logStatusFatal", "calls that return fmi2Fatal (an internal error was caught)"),
+    ("logAll", "all of the above"),
+];
 
 /// A declared log category.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]

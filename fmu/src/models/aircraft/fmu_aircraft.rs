@@ -1,0 +1,171 @@
+//! The aircraft an FMU can fly ([`FmuAircraft`]): the F-16, the transport and the F-16 over
+//! the round Earth, each with its model and how the parameters make it, trim it and start it.
+
+use acsim::actuator::Actuator;
+use acsim::round_earth::RoundEarth;
+use acsim::trim::{Trim, TrimOptions};
+use acsim::{Aircraft, InertiaForm, Transport, TransportConfig, F16};
+
+use super::table::{self, AircraftBinding, AircraftParam};
+use crate::model::Params;
+use crate::model_description::Model;
+
+/// Trim a flat-Earth aircraft at the parameters' condition.
+fn trim_at<A: Trim>(a: &A, p: &Params<AircraftBinding>) -> Result<(A::State, A::Controls), String> {
+    let t = acsim::trim(a, &p.trim_target(), &TrimOptions::default())
+        .map_err(|e| format!("trim at the initial condition failed: {e}"))?;
+    Ok((t.state, t.controls))
+}
+
+/// An aircraft the FMU can fly: its model, and how parameters make the aircraft, its trim
+/// and its untrimmed initial state.
+pub trait FmuAircraft: Aircraft + 'static {
+    /// The model (variable table, GUID, description).
+    fn model() -> &'static Model<AircraftBinding>;
+    /// The aircraft for the parameters.
+    fn from_params(p: &Params<AircraftBinding>) -> Result<Self, String>;
+    /// The initial state when not trimming.
+    fn untrimmed_state(p: &Params<AircraftBinding>) -> Result<Self::State, String>;
+    /// The trimmed state and controls at the parameters' initial condition.
+    fn trimmed(&self, p: &Params<AircraftBinding>)
+        -> Result<(Self::State, Self::Controls), String>;
+    /// The same aircraft in a steady wind `[north, east, down]`, ft/s.
+    fn with_wind(self, wind_ned_fps: [f64; 3]) -> Result<Self, String>;
+    /// The actuators selected by the `aircraft.actuators` parameter (none if it has none).
+    fn actuators(&self) -> Vec<Option<Actuator>> {
+        Vec::new()
+    }
+    /// The wingspan the Dryden angular gusts use, ft (`None`: no turbulence parameters).
+    fn span_ft(&self) -> Option<f64> {
+        None
+    }
+}
+
+impl FmuAircraft for F16 {
+    fn model() -> &'static Model<AircraftBinding> {
+        table::f16()
+    }
+    fn from_params(p: &Params<AircraftBinding>) -> Result<F16, String> {
+        let form = if p.int(AircraftParam::InertiaForm) == 1 {
+            InertiaForm::Exact
+        } else {
+            InertiaForm::PublishedRounded
+        };
+        Ok(F16::new()
+            .with_xcg(p.real(AircraftParam::Xcg))
+            .map_err(|e| e.to_string())?
+            .with_inertia(form))
+    }
+    fn with_wind(self, wind_ned_fps: [f64; 3]) -> Result<F16, String> {
+        self.with_wind_ned_fps(wind_ned_fps)
+            .map_err(|e| e.to_string())
+    }
+    fn untrimmed_state(p: &Params<AircraftBinding>) -> Result<[f64; 13], String> {
+        Ok(flat_untrimmed(p))
+    }
+    fn trimmed(&self, p: &Params<AircraftBinding>) -> Result<([f64; 13], [f64; 4]), String> {
+        trim_at(self, p)
+    }
+    fn actuators(&self) -> Vec<Option<Actuator>> {
+        acsim::actuator::f16_actuators()
+    }
+    fn span_ft(&self) -> Option<f64> {
+        Some(self.data().constants.span_ft)
+    }
+}
+
+impl FmuAircraft for Transport {
+    fn model() -> &'static Model<AircraftBinding> {
+        table::transport()
+    }
+    fn from_params(p: &Params<AircraftBinding>) -> Result<Transport, String> {
+        let config = if p.int(AircraftParam::Configuration) == 1 {
+            TransportConfig::Landing
+        } else {
+            TransportConfig::Clean
+        };
+        Ok(Transport::new()
+            .with_xcg(p.real(AircraftParam::Xcg))
+            .map_err(|e| e.to_string())?
+            .with_config(config))
+    }
+    fn with_wind(self, wind_ned_fps: [f64; 3]) -> Result<Transport, String> {
+        self.with_wind_ned_fps(wind_ned_fps)
+            .map_err(|e| e.to_string())
+    }
+    fn untrimmed_state(p: &Params<AircraftBinding>) -> Result<[f64; 6], String> {
+        let alpha = p.real(AircraftParam::Alpha);
+        Ok([
+            p.real(AircraftParam::Vt),
+            alpha,
+            p.real(AircraftParam::Gamma) + alpha,
+            0.0,
+            p.real(AircraftParam::Alt),
+            0.0,
+        ])
+    }
+    fn trimmed(&self, p: &Params<AircraftBinding>) -> Result<([f64; 6], [f64; 2]), String> {
+        trim_at(self, p)
+    }
+}
+
+/// The F-16's 13-state flat-Earth initial state when not trimming.
+fn flat_untrimmed(p: &Params<AircraftBinding>) -> [f64; 13] {
+    let alpha = p.real(AircraftParam::Alpha);
+    let mut x = [0.0; 13];
+    x[0] = p.real(AircraftParam::Vt);
+    x[1] = alpha;
+    x[4] = p.real(AircraftParam::Gamma) + alpha;
+    x[5] = p.real(AircraftParam::Heading);
+    x[11] = p.real(AircraftParam::Alt);
+    x[12] = p.real(AircraftParam::Power);
+    x
+}
+
+/// The F-16 over the round, rotating Earth (`F16Round.fmu`). Initialization places the
+/// flat-Earth state (trimmed or not) at `initial.lat_deg`, `initial.lon_deg` with
+/// `RoundEarth::state_from_flat` (Earth angle 0): the flat trim is a trim relative to the
+/// local air, so the round-Earth flight starts close to, not exactly at, equilibrium (the
+/// Coriolis and curvature terms are not trimmed out).
+impl FmuAircraft for RoundEarth<F16> {
+    fn model() -> &'static Model<AircraftBinding> {
+        table::f16_round()
+    }
+    fn from_params(p: &Params<AircraftBinding>) -> Result<Self, String> {
+        Ok(RoundEarth::new(<F16 as FmuAircraft>::from_params(p)?))
+    }
+    fn with_wind(self, wind_ned_fps: [f64; 3]) -> Result<Self, String> {
+        let terms = self.terms();
+        let f16 = self.airframe().clone().with_wind(wind_ned_fps)?;
+        Ok(RoundEarth::with_terms(f16, terms))
+    }
+    fn untrimmed_state(p: &Params<AircraftBinding>) -> Result<[f64; 15], String> {
+        let f16 = <F16 as FmuAircraft>::from_params(p)?;
+        RoundEarth::new(f16)
+            .state_from_flat(
+                &flat_untrimmed(p),
+                p.real(AircraftParam::Lat),
+                p.real(AircraftParam::Lon),
+                0.0,
+            )
+            .map_err(|e| e.to_string())
+    }
+    fn trimmed(&self, p: &Params<AircraftBinding>) -> Result<([f64; 15], [f64; 4]), String> {
+        let (x, u) = trim_at(self.airframe(), p)?;
+        let x = self
+            .state_from_flat(
+                &x,
+                p.real(AircraftParam::Lat),
+                p.real(AircraftParam::Lon),
+                0.0,
+            )
+            .map_err(|e| e.to_string())?;
+        Ok((x, u))
+    }
+    fn actuators(&self) -> Vec<Option<Actuator>> {
+        acsim::actuator::f16_actuators()
+    }
+    fn span_ft(&self) -> Option<f64> {
+        Some(self.airframe().data().constants.span_ft)
+    }
+}

@@ -1,0 +1,410 @@
+//! The variable tables of the aircraft FMUs (`F16`, `Transport`, `F16Round`): the state,
+//! control and output rows derived from the core's `VarInfo` tables (names and units declared
+//! once, in the core), the steady-wind inputs, the FMU's parameters and what each row is bound
+//! to in the flight.
+
+use std::sync::OnceLock;
+
+use acsim::{Aircraft, EnvelopeLimit, Transport, VarInfo, VarKind, F16};
+
+use crate::model_description::{Identity, Model, DEFAULT_STEP_SIZE_S};
+use crate::variables::{Row, Start, Table, VarType, Variability, Variable};
+
+/// The aircraft FMUs' parameters (the same set for every aircraft; unused ones are not
+/// listed).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum AircraftParam {
+    /// c.g. position, fraction of c̄.
+    Xcg,
+    /// Initial true airspeed, ft/s.
+    Vt,
+    /// Initial altitude, ft.
+    Alt,
+    /// Initial heading, rad.
+    Heading,
+    /// Initial flight-path angle, rad.
+    Gamma,
+    /// Initial angle of attack when not trimming, rad.
+    Alpha,
+    /// Initial engine power when not trimming, %.
+    Power,
+    /// Trim at initialization.
+    TrimAtStart,
+    /// F-16 inertia form: 0 published rounded, 1 exact.
+    InertiaForm,
+    /// Transport configuration: 0 clean, 1 landing.
+    Configuration,
+    /// Integrator: 0 euler, 1 rk2, 2 rk4, 3 rk45.
+    Integrator,
+    /// Largest internal step, s.
+    InternalStep,
+    /// End the flight when leaving the data envelope.
+    StopOnEnvelopeExit,
+    /// Ground elevation, ft.
+    GroundAlt,
+    /// rerun recording path (empty: off).
+    RecordingPath,
+    /// Fly with the aircraft's servo actuators (the inputs become commands).
+    Actuators,
+    /// Dryden turbulence severity: 0 none, 1 light, 2 moderate, 3 severe.
+    TurbulenceSeverity,
+    /// Seed of the turbulence generator.
+    TurbulenceSeed,
+    /// Round Earth: initial geodetic latitude, deg.
+    Lat,
+    /// Round Earth: initial longitude, deg.
+    Lon,
+}
+
+/// What an aircraft FMU's variable reads or writes.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum AircraftBinding {
+    /// A parameter.
+    Param(AircraftParam),
+    /// Control input `i` (the core's control vector).
+    Control(usize),
+    /// Steady wind input, component `i` of `[north, east, down]`, ft/s (the air mass's
+    /// velocity over the ground, as the core's `with_wind_ned_fps` takes it).
+    Wind(usize),
+    /// State `i`, in the core's unit.
+    State(usize),
+    /// State `i` (an angle in rad) converted to degrees.
+    StateDeg(usize),
+    /// Model output `i`.
+    Output(usize),
+    /// Trimmed control `i` (the start value of control `i` when trimming).
+    TrimControl(usize),
+    /// Control position `i` the aircraft sees (the actuator's state; the control itself
+    /// without actuators).
+    Surface(usize),
+}
+
+impl From<AircraftParam> for AircraftBinding {
+    fn from(p: AircraftParam) -> AircraftBinding {
+        AircraftBinding::Param(p)
+    }
+}
+
+/// The row of parameter `p`: name, type, unit, limits and description.
+fn param_row(p: AircraftParam) -> Row {
+    use AircraftParam::*;
+    let r = VarType::Real;
+    #[rustfmt::skip]
+    let (name, ty, unit, min, max, description) = match p {
+            Xcg => ("aircraft.xcg", r, None, Some(0.0), Some(1.0), "c.g. position, fraction of the mean aerodynamic chord"),
+            Vt => ("initial.vt_fps", r, Some("ft/s"), Some(0.0), None, "initial (trimmed) true airspeed"),
+            Alt => ("initial.alt_ft", r, Some("ft"), None, None, "initial (trimmed) altitude, positive up"),
+            Heading => ("initial.heading_rad", r, Some("rad"), None, None, "initial heading (yaw angle)"),
+            Gamma => ("initial.gamma_rad", r, Some("rad"), None, None, "initial (trimmed) flight-path angle"),
+            Alpha => ("initial.alpha_rad", r, Some("rad"), None, None, "initial angle of attack when trim_at_start is off (pitch = gamma + alpha)"),
+            Power => ("initial.power_pct", r, Some("%"), Some(0.0), Some(100.0), "initial engine power when trim_at_start is off"),
+            TrimAtStart => ("initial.trim_at_start", VarType::Boolean, None, None, None, "trim wings-level at the initial condition during initialization; inputs not set by the master take the trimmed controls (also output as trim.*)"),
+            InertiaForm => ("aircraft.inertia_form", VarType::Integer, None, Some(0.0), Some(1.0), "moment-equation constants: 0 = the book's published rounded c1..c9, 1 = exact from the inertia matrix"),
+            Configuration => ("aircraft.configuration", VarType::Integer, None, Some(0.0), Some(1.0), "0 = clean, 1 = landing (gear and flaps down)"),
+            Integrator => ("solver.integrator", VarType::Integer, None, Some(0.0), Some(3.0), "integration method: 0 = Euler, 1 = RK2 (Heun), 2 = RK4, 3 = RK45 (Dormand-Prince, rtol 1e-8, atol 1e-10)"),
+            InternalStep => ("solver.internal_step_s", r, Some("s"), Some(0.0), None, "largest internal step; fmi2DoStep takes ceil(h / internal_step) equal sub-steps"),
+            StopOnEnvelopeExit => ("solver.stop_on_envelope_exit", VarType::Boolean, None, None, None, "end the flight (fmi2Discard, terminated) when the aircraft leaves the data envelope"),
+            GroundAlt => ("solver.ground_alt_ft", r, Some("ft"), None, None, "ground elevation: the flight ends (fmi2Discard, terminated) when the altitude falls below it"),
+            RecordingPath => ("recording.path", VarType::String, None, None, None, "rerun recording (.rrd) written at each communication point; empty = off"),
+            Actuators => ("aircraft.actuators", VarType::Boolean, None, None, None, "fly with the servo actuators (F-16: first-order lag 1/20.2 s; elevator +-25 deg, 60 deg/s; aileron +-21.5 deg, 80 deg/s; rudder +-30 deg, 120 deg/s; throttle direct): the inputs are then commands and surface.* the positions the aircraft sees"),
+            TurbulenceSeverity => ("turbulence.severity", VarType::Integer, None, Some(0.0), Some(3.0), "Dryden turbulence (MIL-F-8785C): 0 = none, 1 = light, 2 = moderate, 3 = severe; gusts advance once per internal step, seeded and deterministic, carried in saved states"),
+            TurbulenceSeed => ("turbulence.seed", VarType::Integer, None, None, None, "seed of the turbulence generator (the same seed gives the same gusts)"),
+            Lat => ("initial.lat_deg", r, Some("deg"), Some(-90.0), Some(90.0), "initial geodetic latitude (WGS-84); the flat-Earth initial state is placed there"),
+            Lon => ("initial.lon_deg", r, Some("deg"), Some(-360.0), Some(360.0), "initial longitude"),
+        };
+    let row = Row::parameter(name, ty, description)
+        .unit(unit)
+        .range(min, max);
+    if p == InternalStep {
+        row.positive()
+    } else {
+        row
+    }
+}
+
+/// The aircraft-specific content of a table: the core's variable lists, which parameters
+/// apply, their defaults, and which outputs feed through from which controls.
+#[derive(Debug, Clone)]
+pub struct TableSpec {
+    /// States.
+    pub states: &'static [VarInfo],
+    /// Controls.
+    pub controls: &'static [VarInfo],
+    /// Outputs.
+    pub outputs: &'static [VarInfo],
+    /// Start values of the controls when not trimming.
+    pub control_starts: &'static [f64],
+    /// Parameters with their start values.
+    pub params: &'static [(AircraftParam, Start)],
+    /// Per output: the controls it depends on directly.
+    pub feedthrough: &'static [&'static [usize]],
+}
+
+/// The table for an aircraft whose data envelope is `envelope` (quoted in the inputs'
+/// descriptions).
+pub fn build(spec: &TableSpec, envelope: &[EnvelopeLimit]) -> Vec<Variable<AircraftBinding>> {
+    use AircraftBinding as B;
+    let mut t = Table::default();
+    let unit_of = |info: &VarInfo| Some(info.unit).filter(|u| *u != "1");
+    for (i, c) in spec.controls.iter().enumerate() {
+        let range = envelope
+            .iter()
+            .find(|l| l.var == VarKind::Control(i))
+            .map(|l| {
+                format!(
+                    " (data envelope {} .. {}; beyond it the tables are extrapolated)",
+                    l.min, l.max
+                )
+            })
+            .unwrap_or_default();
+        let row = Row::input(
+            format!("input.{}", c.name),
+            format!("{}{range}", c.description),
+        );
+        t.push(
+            row.unit(unit_of(c))
+                .start(Start::Real(spec.control_starts[i])),
+            B::Control(i),
+        );
+    }
+    for (i, (axis, what)) in [
+        ("north", "towards north"),
+        ("east", "towards east"),
+        ("down", "downwards (a downdraft)"),
+    ]
+    .into_iter()
+    .enumerate()
+    {
+        let description = format!(
+            "steady wind, air-mass velocity {what}: moves the ground track, not the \
+             air-relative states"
+        );
+        let row = Row::input(format!("input.wind_{axis}_fps"), description);
+        t.push(row.unit(Some("ft/s")).start(Start::Real(0.0)), B::Wind(i));
+    }
+    for &(p, start) in spec.params {
+        t.push(param_row(p).start(start), B::Param(p));
+    }
+    let continuous =
+        |name: String, description: String| Row::output(name, Variability::Continuous, description);
+    for (i, s) in spec.states.iter().enumerate() {
+        let row = continuous(format!("state.{}", s.name), s.description.into());
+        t.push(row.unit(unit_of(s)), B::State(i));
+    }
+    for (i, s) in spec.states.iter().enumerate() {
+        if let Some(stem) = s.name.strip_suffix("_rad") {
+            let description = format!("{} in degrees", s.description);
+            let row = continuous(format!("deg.{stem}_deg"), description);
+            t.push(row.unit(Some("deg")), B::StateDeg(i));
+        }
+    }
+    for (i, o) in spec.outputs.iter().enumerate() {
+        let row = continuous(format!("output.{}", o.name), o.description.into());
+        t.push(
+            row.unit(unit_of(o))
+                .depends_on(spec.feedthrough[i].to_vec()),
+            B::Output(i),
+        );
+    }
+    for (i, c) in spec.controls.iter().enumerate() {
+        let description = format!(
+            "trimmed {} (the start value when trim_at_start is on; equals the input's start \
+             value otherwise)",
+            c.description
+        );
+        let row = Row::output(
+            format!("trim.{}", c.name),
+            Variability::Discrete,
+            description,
+        );
+        t.push(row.unit(unit_of(c)), B::TrimControl(i));
+    }
+    for (i, c) in spec.controls.iter().enumerate() {
+        let description = format!(
+            "{} as the aircraft sees it: the actuator's position when aircraft.actuators \
+             is on, else the input itself",
+            c.description
+        );
+        let row = continuous(format!("surface.{}", c.name), description);
+        t.push(row.unit(unit_of(c)).depends_on(vec![i]), B::Surface(i));
+    }
+    t.0
+}
+
+/// The F-16's table spec.
+pub fn f16_spec() -> TableSpec {
+    use acsim::f16_model::{CONTROL_INFO, OUTPUT_INFO, STATE_INFO};
+    TableSpec {
+        states: &STATE_INFO,
+        controls: &CONTROL_INFO,
+        outputs: &OUTPUT_INFO,
+        control_starts: &[0.0; 4],
+        params: &[
+            (AircraftParam::Xcg, Start::Real(0.3)),
+            (AircraftParam::Vt, Start::Real(600.0)),
+            (AircraftParam::Alt, Start::Real(10_000.0)),
+            (AircraftParam::Heading, Start::Real(0.0)),
+            (AircraftParam::Gamma, Start::Real(0.0)),
+            (AircraftParam::Alpha, Start::Real(0.0)),
+            (AircraftParam::Power, Start::Real(0.0)),
+            (AircraftParam::TrimAtStart, Start::Boolean(true)),
+            (AircraftParam::InertiaForm, Start::Integer(0)),
+            (AircraftParam::Integrator, Start::Integer(2)),
+            (AircraftParam::InternalStep, Start::Real(0.01)),
+            (AircraftParam::StopOnEnvelopeExit, Start::Boolean(false)),
+            (
+                AircraftParam::GroundAlt,
+                Start::Real(acsim::simulation::DEFAULT_GROUND_ALT_FT),
+            ),
+            (AircraftParam::RecordingPath, Start::String("")),
+            (AircraftParam::Actuators, Start::Boolean(false)),
+            (AircraftParam::TurbulenceSeverity, Start::Integer(0)),
+            (AircraftParam::TurbulenceSeed, Start::Integer(1)),
+        ],
+        // AN: the elevator enters CZ; ALAT: aileron and rudder enter CY; Mach, q̄ and thrust
+        // depend on states only; AN at the pilot: CZ and the pitch acceleration (CM) from the
+        // elevator (tests/direct.rs checks this numerically, without actuators: with them no
+        // output feeds through).
+        feedthrough: &[&[1], &[2, 3], &[], &[], &[], &[1]],
+    }
+}
+
+/// The round-Earth F-16's table spec (`F16Round.fmu`).
+pub fn f16_round_spec() -> TableSpec {
+    use acsim::round_earth::{OUTPUT_INFO, STATE_INFO};
+    let mut params: Vec<(AircraftParam, Start)> = f16_spec().params.to_vec();
+    let at = params
+        .iter()
+        .position(|(p, _)| *p == AircraftParam::Alt)
+        .expect("the F-16 has an initial altitude")
+        + 1;
+    params.insert(at, (AircraftParam::Lat, Start::Real(37.0)));
+    params.insert(at + 1, (AircraftParam::Lon, Start::Real(-122.0)));
+    TableSpec {
+        states: &STATE_INFO,
+        controls: &acsim::f16_model::CONTROL_INFO,
+        outputs: &OUTPUT_INFO,
+        control_starts: &[0.0; 4],
+        params: Vec::leak(params),
+        // As the flat F-16 for its six load/air-data outputs; the kinematic outputs (VT, α,
+        // β, position, NED velocity, Euler angles) depend on states only.
+        feedthrough: &[
+            &[1],
+            &[2, 3],
+            &[],
+            &[],
+            &[],
+            &[1],
+            &[],
+            &[],
+            &[],
+            &[],
+            &[],
+            &[],
+            &[],
+            &[],
+            &[],
+            &[],
+            &[],
+            &[],
+        ],
+    }
+}
+
+/// The transport's table spec.
+pub fn transport_spec() -> TableSpec {
+    use acsim::transport::{CONTROL_INFO, OUTPUT_INFO, STATE_INFO};
+    TableSpec {
+        states: &STATE_INFO,
+        controls: &CONTROL_INFO,
+        outputs: &OUTPUT_INFO,
+        control_starts: &[0.0; 2],
+        params: &[
+            (AircraftParam::Xcg, Start::Real(0.25)),
+            (AircraftParam::Configuration, Start::Integer(0)),
+            (AircraftParam::Vt, Start::Real(500.0)),
+            (AircraftParam::Alt, Start::Real(0.0)),
+            (AircraftParam::Gamma, Start::Real(0.0)),
+            (AircraftParam::Alpha, Start::Real(0.0)),
+            (AircraftParam::TrimAtStart, Start::Boolean(true)),
+            (AircraftParam::Integrator, Start::Integer(2)),
+            (AircraftParam::InternalStep, Start::Real(0.01)),
+            (AircraftParam::StopOnEnvelopeExit, Start::Boolean(false)),
+            (
+                AircraftParam::GroundAlt,
+                Start::Real(acsim::simulation::DEFAULT_GROUND_ALT_FT),
+            ),
+            (AircraftParam::RecordingPath, Start::String("")),
+        ],
+        // Thrust = f(VT)·throttle: direct feedthrough.
+        feedthrough: &[&[], &[], &[0], &[]],
+    }
+}
+
+const AIRCRAFT_ABOUT: &str =
+    "Values are in the book's units (declared in modelDescription.xml with their SI \
+    factors); angles in rad are displayed in degrees. With <code>initial.trim_at_start</code> \
+    on (the default) the aircraft is trimmed wings-level at the initial condition during \
+    initialization; inputs the master has not set take the trimmed controls, which are \
+    also output as <code>trim.*</code>. The flight ends (fmi2DoStep returns fmi2Discard, \
+    fmi2Terminated is true, fmi2LastSuccessfulTime the end time) on ground contact and, if \
+    <code>solver.stop_on_envelope_exit</code> is on, on leaving the data envelope.";
+
+fn aircraft_model(
+    identifier: &'static str,
+    description: &'static str,
+    spec: &TableSpec,
+    envelope: &[EnvelopeLimit],
+) -> Model<AircraftBinding> {
+    let id = Identity {
+        identifier,
+        description,
+        about: AIRCRAFT_ABOUT,
+    };
+    let names = (spec.states, spec.controls);
+    Model::new(id, build(spec, envelope), names, DEFAULT_STEP_SIZE_S)
+}
+
+/// The F-16 model. (A lazily computed constant: immutable once built, shared by all
+/// instances; there is no mutable global state.)
+pub fn f16() -> &'static Model<AircraftBinding> {
+    static M: OnceLock<Model<AircraftBinding>> = OnceLock::new();
+    M.get_or_init(|| {
+        aircraft_model(
+            "F16",
+            "Stevens & Lewis nonlinear F-16 (NASA TP-1538 aerodynamics), flat Earth, 6-DOF + engine lag; \
+             units of the book (ft, lbf, slug, rad; surfaces in deg) declared with SI factors",
+            &f16_spec(),
+            F16::new().envelope(),
+        )
+    })
+}
+
+/// The transport model.
+pub fn transport() -> &'static Model<AircraftBinding> {
+    static M: OnceLock<Model<AircraftBinding>> = OnceLock::new();
+    M.get_or_init(|| {
+        aircraft_model(
+            "Transport",
+            "Stevens & Lewis generic transport aircraft, longitudinal 3-DOF with analytic aerodynamics; \
+             units of the book (ft, lbf, rad; elevator in deg) declared with SI factors",
+            &transport_spec(),
+            Transport::new().envelope(),
+        )
+    })
+}
+
+/// The F-16 over the round, rotating Earth.
+pub fn f16_round() -> &'static Model<AircraftBinding> {
+    static M: OnceLock<Model<AircraftBinding>> = OnceLock::new();
+    M.get_or_init(|| {
+        aircraft_model(
+            "F16Round",
+            "Stevens & Lewis nonlinear F-16 over the round, rotating WGS-84 Earth (J2 gravity; ECI position, \
+             body velocity relative to the Earth, attitude quaternion); same aerodynamics and engine as F16; \
+             outputs geodetic latitude, longitude, height, NED velocity and Euler angles",
+            &f16_round_spec(),
+            acsim::round_earth::RoundEarth::new(F16::new()).envelope(),
+        )
+    })
+}
