@@ -136,9 +136,50 @@ pub struct TableSpec {
     pub control_starts: &'static [f64],
     /// Parameters with their start values.
     pub params: &'static [(AircraftParam, Start)],
-    /// Per output: the controls it depends on directly.
-    pub feedthrough: &'static [&'static [usize]],
+    /// The outputs that depend directly on controls, each by name with the names of its
+    /// controls (every other output depends on states only).
+    pub feedthrough: &'static [(&'static str, &'static [&'static str])],
 }
+
+impl TableSpec {
+    /// The indices of the controls output `name` depends on directly.
+    ///
+    /// # Panics
+    /// If the feedthrough names an output or control the aircraft does not have (a mistake
+    /// in the table, which every test that builds the models finds).
+    fn feedthrough_of(&self, output: &str) -> Vec<usize> {
+        for (o, _) in self.feedthrough {
+            assert!(
+                self.outputs.iter().any(|v| v.name == *o),
+                "feedthrough names the unknown output `{o}`"
+            );
+        }
+        let controls = self.feedthrough.iter().find(|(o, _)| *o == output);
+        controls
+            .map_or(&[][..], |(_, c)| c)
+            .iter()
+            .map(|c| {
+                self.controls
+                    .iter()
+                    .position(|v| v.name == *c)
+                    .unwrap_or_else(|| {
+                        panic!("feedthrough of `{output}` names the unknown control `{c}`")
+                    })
+            })
+            .collect()
+    }
+}
+
+/// The F-16's outputs that feed through: AN, the elevator entering CZ; ALAT, aileron and
+/// rudder entering CY; AN at the pilot, CZ and the pitch acceleration (CM) from the
+/// elevator. Mach, q̄ and thrust depend on states only. (`tests/direct.rs` checks this
+/// numerically, without actuators: with them no output feeds through.) The round-Earth
+/// F-16's outputs of the same names too; its kinematic outputs depend on states only.
+const F16_FEEDTHROUGH: &[(&str, &[&str])] = &[
+    ("an_g", &["elevator_deg"]),
+    ("alat_g", &["aileron_deg", "rudder_deg"]),
+    ("an_pilot_g", &["elevator_deg"]),
+];
 
 /// The table for an aircraft whose data envelope is `envelope` (quoted in the inputs'
 /// descriptions).
@@ -201,8 +242,7 @@ pub fn build(spec: &TableSpec, envelope: &[EnvelopeLimit]) -> Vec<Variable<Aircr
     for (i, o) in spec.outputs.iter().enumerate() {
         let row = continuous(format!("output.{}", o.name), o.description.into());
         t.push(
-            row.unit(unit_of(o))
-                .depends_on(spec.feedthrough[i].to_vec()),
+            row.unit(unit_of(o)).depends_on(spec.feedthrough_of(o.name)),
             B::Output(i),
         );
     }
@@ -261,11 +301,7 @@ pub fn f16_spec() -> TableSpec {
             (AircraftParam::TurbulenceSeverity, Start::Integer(0)),
             (AircraftParam::TurbulenceSeed, Start::Integer(1)),
         ],
-        // AN: the elevator enters CZ; ALAT: aileron and rudder enter CY; Mach, q̄ and thrust
-        // depend on states only; AN at the pilot: CZ and the pitch acceleration (CM) from the
-        // elevator (tests/direct.rs checks this numerically, without actuators: with them no
-        // output feeds through).
-        feedthrough: &[&[1], &[2, 3], &[], &[], &[], &[1]],
+        feedthrough: F16_FEEDTHROUGH,
     }
 }
 
@@ -286,28 +322,7 @@ pub fn f16_round_spec() -> TableSpec {
         outputs: &OUTPUT_INFO,
         control_starts: &[0.0; 4],
         params: Vec::leak(params),
-        // As the flat F-16 for its six load/air-data outputs; the kinematic outputs (VT, α,
-        // β, position, NED velocity, Euler angles) depend on states only.
-        feedthrough: &[
-            &[1],
-            &[2, 3],
-            &[],
-            &[],
-            &[],
-            &[1],
-            &[],
-            &[],
-            &[],
-            &[],
-            &[],
-            &[],
-            &[],
-            &[],
-            &[],
-            &[],
-            &[],
-            &[],
-        ],
+        feedthrough: F16_FEEDTHROUGH,
     }
 }
 
@@ -337,7 +352,7 @@ pub fn transport_spec() -> TableSpec {
             (AircraftParam::RecordingPath, Start::String("")),
         ],
         // Thrust = f(VT)·throttle: direct feedthrough.
-        feedthrough: &[&[], &[], &[0], &[]],
+        feedthrough: &[("thrust_lbf", &["throttle"])],
     }
 }
 

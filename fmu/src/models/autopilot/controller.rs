@@ -30,7 +30,7 @@ use acsim::f16_model::out;
 use acsim::trim::{TrimKind, TrimOptions, TrimTarget};
 use acsim::{Aircraft, F16};
 
-use super::table::{autopilot, gain_mut, AutopilotBinding, AutopilotParam, GAINS};
+use super::table::{autopilot, zero_inputs, AutopilotBinding, AutopilotParam, GAINS, INPUTS};
 use crate::error::FmuError;
 use crate::fmi2::logger::Logger;
 use crate::model::{FmuModel, Params, Stepped};
@@ -58,8 +58,8 @@ pub fn feed_forward_outputs(ff: &TrimFeedForward) -> AutopilotOutputs {
 /// The gains the parameters select.
 pub fn gains(p: &P) -> AutopilotGains {
     let mut g = AutopilotGains::default();
-    for i in 0..GAINS.len() {
-        *gain_mut(&mut g, i) = p.real(AutopilotParam::Gain(i));
+    for (i, gain) in GAINS.iter().enumerate() {
+        *(gain.field)(&mut g) = p.real(AutopilotParam::Gain(i));
     }
     g.schedule_qbar = p.bool(AutopilotParam::ScheduleQbar);
     g.anti_windup = p.bool(AutopilotParam::AntiWindup);
@@ -111,23 +111,11 @@ impl Controller {
     }
 
     fn inputs(&self, p: &P) -> AutopilotInputs {
-        let u: [f64; 14] = core::array::from_fn(|i| p.real_at(self.input_vr[i]));
-        AutopilotInputs {
-            vt_fps: u[0],
-            alpha_rad: u[1],
-            beta_rad: u[2],
-            phi_rad: u[3],
-            theta_rad: u[4],
-            psi_rad: u[5],
-            p_rps: u[6],
-            q_rps: u[7],
-            r_rps: u[8],
-            alt_ft: u[9],
-            an_g: u[10],
-            alt_cmd_ft: u[11],
-            heading_cmd_deg: u[12],
-            vt_cmd_fps: u[13],
+        let mut u = zero_inputs();
+        for (inp, &vr) in INPUTS.iter().zip(&self.input_vr) {
+            *(inp.field)(&mut u) = p.real_at(vr);
         }
+        u
     }
 }
 
@@ -164,34 +152,17 @@ impl FmuModel for Controller {
             .derivatives(&tp.state, &tp.controls)
             .map_err(|e| init(e.to_string()))?
             .outputs[out::AN];
-        let trimmed = AutopilotInputs::from_f16_state(
+        let mut trimmed = AutopilotInputs::from_f16_state(
             &tp.state,
             an_g,
             target.alt_ft,
             target.psi_rad.to_degrees(),
             target.vt_fps,
         );
-        let t = trimmed;
-        let held = [
-            t.vt_fps,
-            t.alpha_rad,
-            t.beta_rad,
-            t.phi_rad,
-            t.theta_rad,
-            t.psi_rad,
-            t.p_rps,
-            t.q_rps,
-            t.r_rps,
-            t.alt_ft,
-            t.an_g,
-            t.alt_cmd_ft,
-            t.heading_cmd_deg,
-            t.vt_cmd_fps,
-        ];
         let input_vr = input_vrs();
-        for (i, &vr) in input_vr.iter().enumerate() {
+        for (inp, &vr) in INPUTS.iter().zip(&input_vr) {
             if !set_by_master[vr] {
-                store[vr] = Some(Value::Real(held[i]));
+                store[vr] = Some(Value::Real(*(inp.field)(&mut trimmed)));
             }
         }
         Ok(Controller {

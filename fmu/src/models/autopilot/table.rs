@@ -4,12 +4,12 @@
 
 use std::sync::OnceLock;
 
-use acsim::autopilot::AutopilotGains;
+use acsim::autopilot::{AutopilotGains, AutopilotInputs};
 
 use crate::model_description::{Identity, Model};
 use crate::variables::{Row, Start, Table, VarType, Variability, Variable};
 
-/// One real gain: its name (the `AutopilotGains` field), unit and description.
+/// One real gain: its name (the `AutopilotGains` field), unit, description and the field.
 #[derive(Debug, Clone, Copy)]
 pub struct GainInfo {
     /// Field name.
@@ -18,121 +18,50 @@ pub struct GainInfo {
     pub unit: Option<&'static str>,
     /// Description.
     pub description: &'static str,
+    /// The field of `AutopilotGains` it names.
+    pub field: fn(&mut AutopilotGains) -> &mut f64,
 }
 
-const fn gain(
-    name: &'static str,
-    unit: Option<&'static str>,
-    description: &'static str,
-) -> GainInfo {
-    GainInfo {
-        name,
-        unit,
-        description,
-    }
+/// `GAINS`, each field named once: its name is the field's.
+macro_rules! gains {
+    ($($field:ident, $unit:expr, $description:expr;)*) => {
+        /// The real fields of `AutopilotGains`, each an FMU parameter `gain.<name>`.
+        pub const GAINS: [GainInfo; 18] = [$(GainInfo {
+            name: stringify!($field),
+            unit: $unit,
+            description: $description,
+            field: |g| &mut g.$field,
+        }),*];
+    };
 }
 
-/// The real fields of `AutopilotGains`, each an FMU parameter `gain.<name>`.
-pub const GAINS: [GainInfo; 18] = [
-    gain(
-        "k_alpha",
-        None,
-        "elevator per alpha deviation from trim, deg/deg",
-    ),
-    gain(
-        "kp_q_s",
-        Some("s"),
-        "elevator per pitch-rate error, deg per deg/s",
-    ),
-    gain(
-        "ki_q",
-        None,
-        "elevator per integrated pitch-rate error, deg per deg",
-    ),
-    gain(
-        "k_gamma_ps",
-        Some("1/s"),
-        "pitch-rate command per flight-path error",
-    ),
-    gain(
-        "dn_max_g",
-        Some("g"),
-        "limit on the incremental load factor the pitch-rate command may ask for",
-    ),
-    gain(
-        "kp_alt_ps",
-        Some("1/s"),
-        "climb-rate command per altitude error",
-    ),
-    gain(
-        "ki_alt_ps2",
-        Some("1/s^2"),
-        "climb-rate command per integrated altitude error",
-    ),
-    gain("hdot_max_fps", Some("ft/s"), "climb-rate command limit"),
-    gain(
-        "k_heading_ps",
-        Some("1/s"),
-        "turn rate commanded per heading error",
-    ),
-    gain("bank_max_deg", Some("deg"), "bank-command limit"),
-    gain("k_phi", None, "aileron per bank-angle error, deg/deg"),
-    gain("k_p_s", Some("s"), "aileron per roll rate, deg per deg/s"),
-    gain(
-        "k_r_s",
-        Some("s"),
-        "rudder per washed-out yaw rate, deg per deg/s",
-    ),
-    gain(
-        "washout_tau_s",
-        Some("s"),
-        "yaw-damper washout time constant",
-    ),
-    gain("k_beta", None, "rudder per sideslip, deg/deg"),
-    gain("kp_vt_per_fps", Some("s/ft"), "throttle per airspeed error"),
-    gain(
-        "ki_vt_per_ft",
-        Some("1/ft"),
-        "throttle per integrated airspeed error",
-    ),
-    gain(
-        "qbar_ref_psf",
-        Some("lbf/ft^2"),
-        "dynamic pressure at which the gains were designed",
-    ),
-];
-
-/// The field of `g` that gain `i` names.
-pub fn gain_mut(g: &mut AutopilotGains, i: usize) -> &mut f64 {
-    let fields: [&mut f64; 18] = [
-        &mut g.k_alpha,
-        &mut g.kp_q_s,
-        &mut g.ki_q,
-        &mut g.k_gamma_ps,
-        &mut g.dn_max_g,
-        &mut g.kp_alt_ps,
-        &mut g.ki_alt_ps2,
-        &mut g.hdot_max_fps,
-        &mut g.k_heading_ps,
-        &mut g.bank_max_deg,
-        &mut g.k_phi,
-        &mut g.k_p_s,
-        &mut g.k_r_s,
-        &mut g.washout_tau_s,
-        &mut g.k_beta,
-        &mut g.kp_vt_per_fps,
-        &mut g.ki_vt_per_ft,
-        &mut g.qbar_ref_psf,
-    ];
-    fields.into_iter().nth(i).expect("gain index below 18")
+gains! {
+    k_alpha, None, "elevator per alpha deviation from trim, deg/deg";
+    kp_q_s, Some("s"), "elevator per pitch-rate error, deg per deg/s";
+    ki_q, None, "elevator per integrated pitch-rate error, deg per deg";
+    k_gamma_ps, Some("1/s"), "pitch-rate command per flight-path error";
+    dn_max_g, Some("g"), "limit on the incremental load factor the pitch-rate command may ask for";
+    kp_alt_ps, Some("1/s"), "climb-rate command per altitude error";
+    ki_alt_ps2, Some("1/s^2"), "climb-rate command per integrated altitude error";
+    hdot_max_fps, Some("ft/s"), "climb-rate command limit";
+    k_heading_ps, Some("1/s"), "turn rate commanded per heading error";
+    bank_max_deg, Some("deg"), "bank-command limit";
+    k_phi, None, "aileron per bank-angle error, deg/deg";
+    k_p_s, Some("s"), "aileron per roll rate, deg per deg/s";
+    k_r_s, Some("s"), "rudder per washed-out yaw rate, deg per deg/s";
+    washout_tau_s, Some("s"), "yaw-damper washout time constant";
+    k_beta, None, "rudder per sideslip, deg/deg";
+    kp_vt_per_fps, Some("s/ft"), "throttle per airspeed error";
+    ki_vt_per_ft, Some("1/ft"), "throttle per integrated airspeed error";
+    qbar_ref_psf, Some("lbf/ft^2"), "dynamic pressure at which the gains were designed";
 }
 
 /// The default value of gain `i`.
 pub fn default_gain(i: usize) -> f64 {
-    *gain_mut(&mut AutopilotGains::default(), i)
+    *(GAINS[i].field)(&mut AutopilotGains::default())
 }
 
-/// One input: its FMU name, unit and description.
+/// One input: its FMU name, unit, start value, description and the `AutopilotInputs` field.
 #[derive(Debug, Clone, Copy)]
 pub struct InputInfo {
     /// FMU variable name. The measurements are `measured.<x>` where the F-16 FMU outputs
@@ -140,94 +69,60 @@ pub struct InputInfo {
     pub name: &'static str,
     /// Unit.
     pub unit: Option<&'static str>,
+    /// The start value (the trim the defaults of `trim.*` give, roughly).
+    pub start: f64,
     /// Description.
     pub description: &'static str,
-}
-
-const fn input(
-    name: &'static str,
-    unit: Option<&'static str>,
-    description: &'static str,
-) -> InputInfo {
-    InputInfo {
-        name,
-        unit,
-        description,
-    }
+    /// The field of `AutopilotInputs` it sets.
+    pub field: fn(&mut AutopilotInputs) -> &mut f64,
 }
 
 /// Index of the first command among [`INPUTS`].
 pub const FIRST_COMMAND: usize = 11;
 
-/// The inputs, in `AutopilotInputs` field order: 11 measurements, then 3 commands.
+/// The inputs: 11 measurements, then 3 commands.
+#[rustfmt::skip]
 pub const INPUTS: [InputInfo; 14] = [
-    input(
-        "measured.vt_fps",
-        Some("ft/s"),
-        "true airspeed (F-16 FMU: state.vt_fps)",
-    ),
-    input(
-        "measured.alpha_rad",
-        Some("rad"),
-        "angle of attack (state.alpha_rad)",
-    ),
-    input(
-        "measured.beta_rad",
-        Some("rad"),
-        "sideslip (state.beta_rad)",
-    ),
-    input(
-        "measured.phi_rad",
-        Some("rad"),
-        "roll angle (state.phi_rad)",
-    ),
-    input(
-        "measured.theta_rad",
-        Some("rad"),
-        "pitch angle (state.theta_rad)",
-    ),
-    input("measured.psi_rad", Some("rad"), "heading (state.psi_rad)"),
-    input("measured.p_rps", Some("rad/s"), "roll rate (state.p_rps)"),
-    input("measured.q_rps", Some("rad/s"), "pitch rate (state.q_rps)"),
-    input("measured.r_rps", Some("rad/s"), "yaw rate (state.r_rps)"),
-    input("measured.alt_ft", Some("ft"), "altitude (state.alt_ft)"),
-    input(
-        "measured.an_g",
-        Some("g"),
-        "normal load factor, monitored only (output.an_g)",
-    ),
-    input("alt_cmd_ft", Some("ft"), "commanded altitude"),
-    input(
-        "heading_cmd_deg",
-        Some("deg"),
-        "commanded heading (any value: the error is wrapped to +-180 deg)",
-    ),
-    input("vt_cmd_fps", Some("ft/s"), "commanded true airspeed"),
+    InputInfo { name: "measured.vt_fps", unit: Some("ft/s"), start: 600.0, description: "true airspeed (F-16 FMU: state.vt_fps)", field: |u| &mut u.vt_fps },
+    InputInfo { name: "measured.alpha_rad", unit: Some("rad"), start: 0.0, description: "angle of attack (state.alpha_rad)", field: |u| &mut u.alpha_rad },
+    InputInfo { name: "measured.beta_rad", unit: Some("rad"), start: 0.0, description: "sideslip (state.beta_rad)", field: |u| &mut u.beta_rad },
+    InputInfo { name: "measured.phi_rad", unit: Some("rad"), start: 0.0, description: "roll angle (state.phi_rad)", field: |u| &mut u.phi_rad },
+    InputInfo { name: "measured.theta_rad", unit: Some("rad"), start: 0.0, description: "pitch angle (state.theta_rad)", field: |u| &mut u.theta_rad },
+    InputInfo { name: "measured.psi_rad", unit: Some("rad"), start: 0.0, description: "heading (state.psi_rad)", field: |u| &mut u.psi_rad },
+    InputInfo { name: "measured.p_rps", unit: Some("rad/s"), start: 0.0, description: "roll rate (state.p_rps)", field: |u| &mut u.p_rps },
+    InputInfo { name: "measured.q_rps", unit: Some("rad/s"), start: 0.0, description: "pitch rate (state.q_rps)", field: |u| &mut u.q_rps },
+    InputInfo { name: "measured.r_rps", unit: Some("rad/s"), start: 0.0, description: "yaw rate (state.r_rps)", field: |u| &mut u.r_rps },
+    InputInfo { name: "measured.alt_ft", unit: Some("ft"), start: 10_000.0, description: "altitude (state.alt_ft)", field: |u| &mut u.alt_ft },
+    InputInfo { name: "measured.an_g", unit: Some("g"), start: 1.0, description: "normal load factor, monitored only (output.an_g)", field: |u| &mut u.an_g },
+    InputInfo { name: "alt_cmd_ft", unit: Some("ft"), start: 10_000.0, description: "commanded altitude", field: |u| &mut u.alt_cmd_ft },
+    InputInfo { name: "heading_cmd_deg", unit: Some("deg"), start: 0.0, description: "commanded heading (any value: the error is wrapped to +-180 deg)", field: |u| &mut u.heading_cmd_deg },
+    InputInfo { name: "vt_cmd_fps", unit: Some("ft/s"), start: 600.0, description: "commanded true airspeed", field: |u| &mut u.vt_cmd_fps },
 ];
+
+/// Inputs with every field 0: the template the stored inputs overwrite field by field.
+pub fn zero_inputs() -> AutopilotInputs {
+    AutopilotInputs::from_f16_state(&[0.0; 13], 0.0, 0.0, 0.0, 0.0)
+}
+
+/// One output: its FMU name, unit and description.
+#[derive(Debug, Clone, Copy)]
+pub struct OutputInfo {
+    /// FMU variable name.
+    pub name: &'static str,
+    /// Unit.
+    pub unit: Option<&'static str>,
+    /// Description.
+    pub description: &'static str,
+}
 
 /// The outputs, in `AutopilotOutputs` field order; named after the F-16 FMU's inputs
 /// (`command.throttle → input.throttle`, …).
-pub const OUTPUTS: [InputInfo; 4] = [
-    input(
-        "command.throttle",
-        None,
-        "throttle command, 0..1 (F-16 FMU: input.throttle)",
-    ),
-    input(
-        "command.elevator_deg",
-        Some("deg"),
-        "elevator command, +-25 deg (input.elevator_deg)",
-    ),
-    input(
-        "command.aileron_deg",
-        Some("deg"),
-        "aileron command, +-21.5 deg (input.aileron_deg)",
-    ),
-    input(
-        "command.rudder_deg",
-        Some("deg"),
-        "rudder command, +-30 deg (input.rudder_deg)",
-    ),
+#[rustfmt::skip]
+pub const OUTPUTS: [OutputInfo; 4] = [
+    OutputInfo { name: "command.throttle", unit: None, description: "throttle command, 0..1 (F-16 FMU: input.throttle)" },
+    OutputInfo { name: "command.elevator_deg", unit: Some("deg"), description: "elevator command, +-25 deg (input.elevator_deg)" },
+    OutputInfo { name: "command.aileron_deg", unit: Some("deg"), description: "aileron command, +-21.5 deg (input.aileron_deg)" },
+    OutputInfo { name: "command.rudder_deg", unit: Some("deg"), description: "rudder command, +-30 deg (input.rudder_deg)" },
 ];
 
 /// The autopilot FMU's parameters.
@@ -298,9 +193,6 @@ pub fn autopilot_table() -> Vec<Variable<AutopilotBinding>> {
     use AutopilotBinding as B;
     use AutopilotParam as P;
     let mut t = Table::default();
-    let starts = [
-        600.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 10_000.0, 1.0, 10_000.0, 0.0, 600.0,
-    ];
     for (i, inp) in INPUTS.iter().enumerate() {
         let unset = if i < FIRST_COMMAND {
             "the trimmed F-16's value"
@@ -312,7 +204,7 @@ pub fn autopilot_table() -> Vec<Variable<AutopilotBinding>> {
             inp.description
         );
         let row = Row::input(inp.name, description).unit(inp.unit);
-        t.push(row.start(Start::Real(starts[i])), B::Input(i));
+        t.push(row.start(Start::Real(inp.start)), B::Input(i));
     }
     let mut params: Vec<(AutopilotParam, Start)> = vec![
         (P::SampleTime, Start::Real(0.02)),
