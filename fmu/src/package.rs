@@ -1,14 +1,15 @@
 //! Packaging: the `.fmu` archive (a zip with `modelDescription.xml`,
-//! `binaries/linux64/<modelIdentifier>.so` and `documentation/index.html`), written with a
-//! small stored-zip writer (no compression, fixed timestamps: the same inputs give the same
-//! bytes).
+//! `binaries/linux64/<modelIdentifier>.so` and `documentation/index.html`), written with the
+//! `zip` crate: deflated, fixed timestamps (the same inputs give the same bytes).
 
-use std::io;
+use std::io::{self, Write as _};
 use std::path::Path;
+
+use zip::write::SimpleFileOptions;
+use zip::{CompressionMethod, DateTime};
 
 use crate::documentation::index_html;
 use crate::model_description::Model;
-use crate::serialize::crc32;
 
 /// What goes into an `.fmu`, whatever the model's binding type.
 pub trait Packaged: Sync {
@@ -48,61 +49,21 @@ pub struct Entry<'a> {
     pub mode: u32,
 }
 
-/// A zip archive of `entries`, uncompressed ("stored").
+/// A zip archive of `entries`, deflated, every entry dated 1980-01-01 00:00 (the zip
+/// format's epoch) with its permission bits and no other metadata: the same entries give
+/// the same bytes, so the same build gives the same `.fmu`.
 pub fn zip(entries: &[Entry]) -> io::Result<Vec<u8>> {
-    let too_big = || {
-        io::Error::new(
-            io::ErrorKind::InvalidInput,
-            "zip64 is not supported: entry over 4 GiB",
-        )
-    };
-    let mut out = Vec::new();
-    let mut central = Vec::new();
-    // 1980-01-01 00:00 in MS-DOS format.
-    let (time, date) = (0u16, (1 << 5) | 1u16);
+    let mut w = zip::ZipWriter::new(io::Cursor::new(Vec::new()));
     for e in entries {
-        let offset = u32::try_from(out.len()).map_err(|_| too_big())?;
-        let size = u32::try_from(e.data.len()).map_err(|_| too_big())?;
-        let crc = crc32(e.data);
-        let name = e.name.as_bytes();
-        let common = |v: &mut Vec<u8>| {
-            v.extend_from_slice(&20u16.to_le_bytes()); // version needed: 2.0
-            v.extend_from_slice(&0u16.to_le_bytes()); // flags
-            v.extend_from_slice(&0u16.to_le_bytes()); // method: stored
-            v.extend_from_slice(&time.to_le_bytes());
-            v.extend_from_slice(&date.to_le_bytes());
-            v.extend_from_slice(&crc.to_le_bytes());
-            v.extend_from_slice(&size.to_le_bytes());
-            v.extend_from_slice(&size.to_le_bytes());
-            v.extend_from_slice(&(name.len() as u16).to_le_bytes());
-            v.extend_from_slice(&0u16.to_le_bytes()); // extra length
-        };
-        out.extend_from_slice(&0x0403_4b50u32.to_le_bytes());
-        common(&mut out);
-        out.extend_from_slice(name);
-        out.extend_from_slice(e.data);
-
-        central.extend_from_slice(&0x0201_4b50u32.to_le_bytes());
-        central.extend_from_slice(&0x031eu16.to_le_bytes()); // made by: Unix, spec 3.0
-        common(&mut central);
-        central.extend_from_slice(&0u16.to_le_bytes()); // comment length
-        central.extend_from_slice(&0u16.to_le_bytes()); // disk
-        central.extend_from_slice(&0u16.to_le_bytes()); // internal attributes
-        central.extend_from_slice(&((0o100000 | e.mode) << 16).to_le_bytes());
-        central.extend_from_slice(&offset.to_le_bytes());
-        central.extend_from_slice(name);
+        let options = SimpleFileOptions::default()
+            .compression_method(CompressionMethod::Deflated)
+            .last_modified_time(DateTime::default())
+            .unix_permissions(e.mode)
+            .large_file(e.data.len() >= u32::MAX as usize);
+        w.start_file(e.name, options).map_err(io::Error::other)?;
+        w.write_all(e.data)?;
     }
-    let cd_offset = u32::try_from(out.len()).map_err(|_| too_big())?;
-    let cd_size = central.len() as u32;
-    out.extend_from_slice(&central);
-    out.extend_from_slice(&0x0605_4b50u32.to_le_bytes());
-    out.extend_from_slice(&[0; 4]); // disk numbers
-    out.extend_from_slice(&(entries.len() as u16).to_le_bytes());
-    out.extend_from_slice(&(entries.len() as u16).to_le_bytes());
-    out.extend_from_slice(&cd_size.to_le_bytes());
-    out.extend_from_slice(&cd_offset.to_le_bytes());
-    out.extend_from_slice(&0u16.to_le_bytes());
-    Ok(out)
+    Ok(w.finish().map_err(io::Error::other)?.into_inner())
 }
 
 /// Write `<out_dir>/<modelIdentifier>.fmu` for model `m` with the shared library at `lib`.
@@ -132,4 +93,40 @@ pub fn write_fmu(m: &dyn Packaged, lib: &Path, out_dir: &Path) -> io::Result<std
     let path = out_dir.join(format!("{}.fmu", m.identifier()));
     std::fs::write(&path, bytes)?;
     Ok(path)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn archives_are_deflated_and_reproducible() {
+        let text = "modelDescription ".repeat(1000);
+        let entries = [
+            Entry {
+                name: "modelDescription.xml",
+                data: text.as_bytes(),
+                mode: 0o644,
+            },
+            Entry {
+                name: "binaries/linux64/X.so",
+                data: &[0x7f, b'E', b'L', b'F'],
+                mode: 0o755,
+            },
+        ];
+        let a = zip(&entries).unwrap();
+        assert_eq!(
+            a,
+            zip(&entries).unwrap(),
+            "the same entries, the same bytes"
+        );
+        assert!(a.len() < text.len() / 10, "deflated: {} bytes", a.len());
+        let mut r = ::zip::ZipArchive::new(io::Cursor::new(a)).unwrap();
+        let mut f = r.by_name("modelDescription.xml").unwrap();
+        assert_eq!(f.last_modified(), Some(DateTime::default()));
+        assert_eq!(f.unix_mode(), Some(0o100644));
+        let mut back = String::new();
+        io::Read::read_to_string(&mut f, &mut back).unwrap();
+        assert_eq!(back, text);
+    }
 }

@@ -1,7 +1,7 @@
 //! The FMU through its C functions, called in-process as an importer calls them: results
 //! equal the core's `Simulation` bit for bit; the state machine, bad value references, bad
 //! values, saved and serialized states, end of flight, threads and the logger behave as
-//! FMI 2.0 and DESIGN §6 require.
+//! FMI 2.0 requires (and `fmu/README.md` describes).
 
 mod common;
 

@@ -7,6 +7,7 @@
 pub mod aircraft;
 pub mod autopilot;
 pub mod system;
+pub mod trim_failure;
 
 use acsim::round_earth::RoundEarth;
 use acsim::{Transport, F16};

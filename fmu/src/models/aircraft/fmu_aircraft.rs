@@ -9,11 +9,16 @@ use acsim::{Aircraft, InertiaForm, Transport, TransportConfig, F16};
 use super::table::{self, AircraftBinding, AircraftParam};
 use crate::model::Params;
 use crate::model_description::Model;
+use crate::models::trim_failure::trim_failed;
+
+/// What moves an aircraft FMU's trim, or replaces it.
+const TRIM_REMEDY: &str = "choose another initial.vt_fps, initial.alt_ft, initial.gamma_rad or \
+     aircraft.xcg, or set initial.trim_at_start = false and start from the initial.* values";
 
 /// Trim a flat-Earth aircraft at the parameters' condition.
 fn trim_at<A: Trim>(a: &A, p: &Params<AircraftBinding>) -> Result<(A::State, A::Controls), String> {
     let t = acsim::trim(a, &p.trim_target(), &TrimOptions::default())
-        .map_err(|e| format!("trim at the initial condition failed: {e}"))?;
+        .map_err(|e| trim_failed("trim at the initial condition", &e, TRIM_REMEDY))?;
     Ok((t.state, t.controls))
 }
 

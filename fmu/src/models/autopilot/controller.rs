@@ -35,11 +35,15 @@ use crate::error::FmuError;
 use crate::fmi2::logger::Logger;
 use crate::model::{FmuModel, Params, Stepped};
 use crate::model_description::Model;
+use crate::models::trim_failure::trim_failed;
 use crate::serialize::{Image, Value};
 use crate::variables::Variable;
 
 /// The stored values of the autopilot FMU.
 type P<'a> = Params<'a, AutopilotBinding>;
+
+/// What moves the feed-forward trim.
+const TRIM_REMEDY: &str = "choose another trim.vt_fps, trim.alt_ft or trim.xcg";
 
 fn outputs_array(o: &AutopilotOutputs) -> [f64; 4] {
     [o.throttle, o.elevator_deg, o.aileron_deg, o.rudder_deg]
@@ -144,7 +148,7 @@ impl FmuModel for Controller {
             kind: TrimKind::WingsLevel,
         };
         let tp = acsim::trim(&f16, &target, &TrimOptions::default())
-            .map_err(|e| init(format!("trim for the feed-forward failed: {e}")))?;
+            .map_err(|e| init(trim_failed("trim for the feed-forward", &e, TRIM_REMEDY)))?;
         let ff = TrimFeedForward::from_trim(&tp);
         let ap = Autopilot::new(p.real(AutopilotParam::SampleTime), gains(&p), ff)
             .map_err(|e| init(e.to_string()))?;
