@@ -10,8 +10,7 @@ mod common;
 use std::hint::black_box;
 use std::time::{Duration, Instant};
 
-use acsim::trim::{trim, TrimOptions, TrimTarget};
-use acsim::{SimConfig, Simulation, F16};
+use acsim::{Simulation, F16};
 use acsim_fmu::export::{fmi2DoStep, fmi2GetReal, fmi2SetReal};
 use acsim_fmu::fmi2::ffi::{Fmi2Status, FMI2_TRUE};
 use common::Fmu;
@@ -20,14 +19,7 @@ use criterion::{criterion_group, Criterion};
 const DT: f64 = 0.01;
 
 fn native() -> Simulation<F16> {
-    let a = F16::new().with_xcg(0.3).unwrap();
-    let t = trim(
-        &a,
-        &TrimTarget::level(600.0, 10_000.0),
-        &TrimOptions::default(),
-    )
-    .unwrap();
-    Simulation::new(a, t.state, t.controls, 0.0, SimConfig::default()).unwrap()
+    common::native_f16()
 }
 
 fn fmu() -> Fmu {
@@ -48,20 +40,9 @@ struct Cycle {
 impl Cycle {
     fn new() -> Cycle {
         let f = fmu();
-        let inputs = [
-            "input.throttle",
-            "input.elevator_deg",
-            "input.aileron_deg",
-            "input.rudder_deg",
-        ]
-        .map(|n| f.vr(n));
+        let inputs = common::INPUTS.map(|n| f.vr(n));
         let states: Vec<u32> = f.state_names().iter().map(|n| f.vr(n)).collect();
-        let u: Vec<f64> = f.get_real(&[
-            "trim.throttle",
-            "trim.elevator_deg",
-            "trim.aileron_deg",
-            "trim.rudder_deg",
-        ]);
+        let u: Vec<f64> = f.get_real(&common::TRIMS);
         Cycle {
             f,
             k: 0,

@@ -8,11 +8,10 @@ mod common;
 
 use acsim::autopilot::closed_loop::{ClosedLoop, CommandSchedule, Commands};
 use acsim::autopilot::{Autopilot, AutopilotInputs, AutopilotState};
-use acsim::trim::{trim, TrimOptions, TrimTarget};
-use acsim::{Aircraft, F16};
+use acsim::Aircraft;
 use acsim_fmu::export::*;
 use acsim_fmu::fmi2::ffi::*;
-use common::Fmu;
+use common::{trimmed_f16, Fmu, COMMANDS, SURFACES};
 
 const DT: f64 = 0.02;
 
@@ -90,18 +89,8 @@ fn compose(duration_s: f64, reversed: bool) -> Vec<(Vec<f64>, Vec<f64>)> {
             &[c.alt_cmd_ft, c.heading_cmd_deg, c.vt_cmd_fps],
         );
         let mut x = f16.states();
-        x.extend(f16.get_real(&[
-            "surface.throttle",
-            "surface.elevator_deg",
-            "surface.aileron_deg",
-            "surface.rudder_deg",
-        ]));
-        let y = ap.get_real(&[
-            "command.throttle",
-            "command.elevator_deg",
-            "command.aileron_deg",
-            "command.rudder_deg",
-        ]);
+        x.extend(f16.get_real(&SURFACES));
+        let y = ap.get_real(&COMMANDS);
         out.push((x, y));
         if k == n {
             break;
@@ -142,19 +131,8 @@ fn jacobi_composition_equals_the_core_closed_loop_bit_for_bit_in_any_connection_
 fn unconnected_autopilot_outputs_the_trim_and_steps_like_the_core() {
     let ap = Fmu::new(acsim_fmu::autopilot_model(), false);
     assert_eq!(ap.init(), Fmi2Status::Ok);
-    let f16 = F16::new().with_xcg(0.3).unwrap();
-    let tp = trim(
-        &f16,
-        &TrimTarget::level(600.0, 10_000.0),
-        &TrimOptions::default(),
-    )
-    .unwrap();
-    let y = ap.get_real(&[
-        "command.throttle",
-        "command.elevator_deg",
-        "command.aileron_deg",
-        "command.rudder_deg",
-    ]);
+    let (f16, tp) = trimmed_f16();
+    let y = ap.get_real(&COMMANDS);
     assert_eq!(y, tp.controls.to_vec());
     assert_eq!(ap.get_real(&["measured.alpha_rad"]), vec![tp.state[1]]);
     // A step samples the inputs; the outputs are the core's step from them.

@@ -6,24 +6,13 @@
 mod common;
 
 use acsim::trim::{trim, TrimOptions, TrimTarget};
-use acsim::{Aircraft, SimConfig, Simulation, Transport, F16};
+use acsim::{Aircraft, SimConfig, Simulation, Transport};
 use acsim_fmu::export::*;
 use acsim_fmu::fmi2::ffi::*;
 use acsim_fmu::fmi2::logger::LOG_CATEGORIES;
-use common::Fmu;
+use common::{native_f16, Fmu, INPUTS, TRIMS};
 
 const DT: f64 = 0.01;
-
-fn native_f16() -> Simulation<F16> {
-    let a = F16::new().with_xcg(0.3).unwrap();
-    let t = trim(
-        &a,
-        &TrimTarget::level(600.0, 10_000.0),
-        &TrimOptions::default(),
-    )
-    .unwrap();
-    Simulation::new(a, t.state, t.controls, 0.0, SimConfig::default()).unwrap()
-}
 
 /// Elevator increment of the doublet at time t (deg).
 fn doublet(t: f64) -> f64 {
@@ -43,20 +32,8 @@ fn trimmed_flight_with_an_input_signal_equals_the_core_bit_for_bit() {
     let mut sim = native_f16();
     let u0 = *sim.controls();
     // The trimmed controls are the inputs' values and the trim.* outputs.
-    let names = [
-        "input.throttle",
-        "input.elevator_deg",
-        "input.aileron_deg",
-        "input.rudder_deg",
-    ];
-    assert_eq!(fmu.get_real(&names), u0.to_vec());
-    let trims = [
-        "trim.throttle",
-        "trim.elevator_deg",
-        "trim.aileron_deg",
-        "trim.rudder_deg",
-    ];
-    assert_eq!(fmu.get_real(&trims), u0.to_vec());
+    assert_eq!(fmu.get_real(&INPUTS), u0.to_vec());
+    assert_eq!(fmu.get_real(&TRIMS), u0.to_vec());
     assert_eq!(fmu.states(), sim.state().to_vec());
     for k in 0..300u32 {
         let t = k as f64 * DT;

@@ -6,29 +6,16 @@
 mod common;
 
 use acsim::actuator::f16_actuators;
-use acsim::trim::{trim, TrimOptions, TrimTarget};
 use acsim::turbulence::{Dryden, Severity};
 use acsim::{SimConfig, Simulation, F16};
 use acsim_fmu::export::*;
 use acsim_fmu::fmi2::ffi::*;
-use common::Fmu;
+use common::{trimmed_f16, Fmu, INPUTS, SURFACES, TRIMS};
 
 const DT: f64 = 0.01;
-const SURFACES: [&str; 4] = [
-    "surface.throttle",
-    "surface.elevator_deg",
-    "surface.aileron_deg",
-    "surface.rudder_deg",
-];
 
 fn native(actuators: bool, turbulence: Option<(Severity, u64)>) -> Simulation<F16> {
-    let a = F16::new().with_xcg(0.3).unwrap();
-    let t = trim(
-        &a,
-        &TrimTarget::level(600.0, 10_000.0),
-        &TrimOptions::default(),
-    )
-    .unwrap();
+    let (a, t) = trimmed_f16();
     let span = a.data().constants.span_ft;
     let mut sim = Simulation::new(a, t.state, t.controls, 0.0, SimConfig::default()).unwrap();
     if actuators {
@@ -66,12 +53,7 @@ fn actuators_and_turbulence_equal_the_core_bit_for_bit() {
     let mut sim = native(true, Some((Severity::Moderate, 7)));
     let u0 = *sim.controls();
     assert_eq!(fmu.get_real(&SURFACES), sim.surfaces().to_vec());
-    let names = [
-        "input.throttle",
-        "input.elevator_deg",
-        "input.aileron_deg",
-        "input.rudder_deg",
-    ];
+    let names = INPUTS;
     let mut max_rate = [0.0f64; 4];
     for k in 0..200u32 {
         let t = k as f64 * DT;
@@ -119,21 +101,8 @@ fn without_actuators_the_surfaces_are_the_inputs() {
 #[test]
 fn saved_state_carries_the_servo_positions_and_the_gust_generator() {
     let fmu = equipped(3, 42);
-    let u0: [f64; 4] = fmu
-        .get_real(&[
-            "trim.throttle",
-            "trim.elevator_deg",
-            "trim.aileron_deg",
-            "trim.rudder_deg",
-        ])
-        .try_into()
-        .unwrap();
-    let names = [
-        "input.throttle",
-        "input.elevator_deg",
-        "input.aileron_deg",
-        "input.rudder_deg",
-    ];
+    let u0: [f64; 4] = fmu.get_real(&TRIMS).try_into().unwrap();
+    let names = INPUTS;
     let fly = |f: &Fmu, k0: u32, n: u32| -> Vec<Vec<f64>> {
         (k0..k0 + n)
             .map(|k| {
@@ -230,13 +199,7 @@ fn round_earth_fmu_starts_at_the_given_place_and_flies_like_the_core() {
     );
     assert!(o[4].abs() < 1e-9 && (o[5] - 600.0).abs() < 1.0, "{o:?}");
     // The core: the flat trim placed at the same point, the same actuators.
-    let flat = F16::new().with_xcg(0.3).unwrap();
-    let t = trim(
-        &flat,
-        &TrimTarget::level(600.0, 10_000.0),
-        &TrimOptions::default(),
-    )
-    .unwrap();
+    let (flat, t) = trimmed_f16();
     let round = RoundEarth::new(flat.with_wind_ned_fps([0.0; 3]).unwrap());
     let x0 = round.state_from_flat(&t.state, 45.0, 10.0, 0.0).unwrap();
     let mut sim = Simulation::new(round, x0, t.controls, 0.0, SimConfig::default())

@@ -5,10 +5,10 @@
 //! The FMU is `$ACSIM_FMU` if set (e.g. `target/fmu/F16.fmu` from `make fmu`), else this
 //! test packages one from the library built with it.
 
+mod common;
+
 use std::path::PathBuf;
 
-use acsim::trim::{trim, TrimOptions, TrimTarget};
-use acsim::{SimConfig, Simulation, F16};
 use fmi::fmi2::import::Fmi2Import;
 use fmi::fmi2::instance::{CoSimulation, Common};
 use fmi::traits::FmiImport;
@@ -50,14 +50,8 @@ fn the_fmi_crate_loads_and_steps_the_packaged_fmu_like_the_core() {
     inst.enter_initialization_mode().unwrap();
     inst.exit_initialization_mode().unwrap();
 
-    let a = F16::new().with_xcg(0.3).unwrap();
-    let t = trim(
-        &a,
-        &TrimTarget::level(600.0, 10_000.0),
-        &TrimOptions::default(),
-    )
-    .unwrap();
-    let mut sim = Simulation::new(a, t.state, t.controls, 0.0, SimConfig::default()).unwrap();
+    let (_, t) = common::trimmed_f16();
+    let mut sim = common::native_f16();
     let states: Vec<u32> = acsim::f16_model::STATE_INFO
         .iter()
         .map(|s| vr(&format!("state.{}", s.name)))

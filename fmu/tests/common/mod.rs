@@ -5,10 +5,59 @@
 use std::ffi::{c_char, c_void, CStr, CString};
 use std::sync::Mutex;
 
-use acsim::VarInfo;
+use acsim::trim::{trim, TrimOptions, TrimPoint, TrimTarget};
+use acsim::{SimConfig, Simulation, VarInfo, F16};
 use acsim_fmu::export::*;
 use acsim_fmu::fmi2::ffi::*;
 use acsim_fmu::Model;
+
+/// The F-16 FMU's control inputs (core control order).
+pub const INPUTS: [&str; 4] = [
+    "input.throttle",
+    "input.elevator_deg",
+    "input.aileron_deg",
+    "input.rudder_deg",
+];
+/// The trimmed controls the F-16 FMU outputs.
+pub const TRIMS: [&str; 4] = [
+    "trim.throttle",
+    "trim.elevator_deg",
+    "trim.aileron_deg",
+    "trim.rudder_deg",
+];
+/// The control positions the F-16 sees.
+pub const SURFACES: [&str; 4] = [
+    "surface.throttle",
+    "surface.elevator_deg",
+    "surface.aileron_deg",
+    "surface.rudder_deg",
+];
+/// The autopilot FMU's commands (F-16 control order).
+pub const COMMANDS: [&str; 4] = [
+    "command.throttle",
+    "command.elevator_deg",
+    "command.aileron_deg",
+    "command.rudder_deg",
+];
+
+/// The F-16 at the FMU's default condition (xcg 0.3, trimmed level at 600 ft/s and
+/// 10 000 ft), and its trim.
+pub fn trimmed_f16() -> (F16, TrimPoint<F16>) {
+    let a = F16::new().with_xcg(0.3).unwrap();
+    let t = trim(
+        &a,
+        &TrimTarget::level(600.0, 10_000.0),
+        &TrimOptions::default(),
+    )
+    .unwrap();
+    (a, t)
+}
+
+/// The core's flight the F-16 FMU flies with its defaults: [`trimmed_f16`] from t = 0.
+pub fn native_f16() -> Simulation<F16> {
+    let (a, t) = trimmed_f16();
+    Simulation::new(a, t.state, t.controls, 0.0, SimConfig::default()).unwrap()
+}
 
 /// A message received by [`collect_logger`].
 #[derive(Debug, Clone, PartialEq)]
