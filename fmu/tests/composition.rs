@@ -199,8 +199,7 @@ fn autopilot_saved_state_replays() {
     for k in 0..10 {
         ap.step(k as f64 * DT, DT);
     }
-    let mut s: Fmi2FmuState = core::ptr::null_mut();
-    assert_eq!(unsafe { fmi2GetFMUstate(ap.c, &mut s) }, Fmi2Status::Ok);
+    let s = ap.get_state();
     let run = |f: &Fmu| -> Vec<f64> {
         (10..20)
             .flat_map(|k| {
@@ -212,16 +211,10 @@ fn autopilot_saved_state_replays() {
     let first = run(&ap);
     assert_eq!(unsafe { fmi2SetFMUstate(ap.c, s) }, Fmi2Status::Ok);
     assert_eq!(run(&ap), first);
-    let mut n = 0usize;
-    unsafe { fmi2SerializedFMUstateSize(ap.c, s, &mut n) };
-    let mut b = vec![0u8; n];
-    unsafe { fmi2SerializeFMUstate(ap.c, s, b.as_mut_ptr() as *mut Fmi2Byte, n) };
+    let b = ap.serialize(s);
     let fresh = Fmu::new(acsim_fmu::autopilot_model(), false);
-    let mut p: Fmi2FmuState = core::ptr::null_mut();
-    assert_eq!(
-        unsafe { fmi2DeSerializeFMUstate(fresh.c, b.as_ptr() as *const Fmi2Byte, n, &mut p) },
-        Fmi2Status::Ok
-    );
+    let (st, p) = fresh.deserialize(&b);
+    assert_eq!(st, Fmi2Status::Ok);
     assert_eq!(unsafe { fmi2SetFMUstate(fresh.c, p) }, Fmi2Status::Ok);
     assert_eq!(run(&fresh), first);
     for mut x in [s, p] {

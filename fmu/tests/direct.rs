@@ -239,29 +239,15 @@ fn bad_communication_points_and_steps_are_errors_and_change_nothing() {
 struct SavedPtr(Fmi2FmuState);
 
 fn get_state(fmu: &Fmu) -> SavedPtr {
-    let mut s: Fmi2FmuState = core::ptr::null_mut();
-    assert_eq!(unsafe { fmi2GetFMUstate(fmu.c, &mut s) }, Fmi2Status::Ok);
-    SavedPtr(s)
+    SavedPtr(fmu.get_state())
 }
 
 fn serialize(fmu: &Fmu, s: &SavedPtr) -> Vec<u8> {
-    let mut n = 0usize;
-    assert_eq!(
-        unsafe { fmi2SerializedFMUstateSize(fmu.c, s.0, &mut n) },
-        Fmi2Status::Ok
-    );
-    let mut b = vec![0u8; n];
-    assert_eq!(
-        unsafe { fmi2SerializeFMUstate(fmu.c, s.0, b.as_mut_ptr() as *mut Fmi2Byte, n) },
-        Fmi2Status::Ok
-    );
-    b
+    fmu.serialize(s.0)
 }
 
 fn deserialize(fmu: &Fmu, b: &[u8]) -> (Fmi2Status, SavedPtr) {
-    let mut s: Fmi2FmuState = core::ptr::null_mut();
-    let st =
-        unsafe { fmi2DeSerializeFMUstate(fmu.c, b.as_ptr() as *const Fmi2Byte, b.len(), &mut s) };
+    let (st, s) = fmu.deserialize(b);
     (st, SavedPtr(s))
 }
 

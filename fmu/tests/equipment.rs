@@ -116,28 +116,16 @@ fn saved_state_carries_the_servo_positions_and_the_gust_generator() {
             .collect()
     };
     fly(&fmu, 0, 25); // mid-slew: the surfaces lag the commands
-    let mut s: Fmi2FmuState = core::ptr::null_mut();
-    assert_eq!(unsafe { fmi2GetFMUstate(fmu.c, &mut s) }, Fmi2Status::Ok);
-    let mut n = 0usize;
-    assert_eq!(
-        unsafe { fmi2SerializedFMUstateSize(fmu.c, s, &mut n) },
-        Fmi2Status::Ok
-    );
-    let mut bytes = vec![0u8; n];
-    assert_eq!(
-        unsafe { fmi2SerializeFMUstate(fmu.c, s, bytes.as_mut_ptr() as *mut Fmi2Byte, n) },
-        Fmi2Status::Ok
-    );
+    let s = fmu.get_state();
+    let bytes = fmu.serialize(s);
+    let n = bytes.len();
     let first = fly(&fmu, 25, 100);
     assert_eq!(unsafe { fmi2SetFMUstate(fmu.c, s) }, Fmi2Status::Ok);
     assert_eq!(fly(&fmu, 25, 100), first);
     // A fresh instance (calm air, no actuators) takes the saved parameters and generator.
     let fresh = Fmu::new(acsim_fmu::f16(), false);
-    let mut p: Fmi2FmuState = core::ptr::null_mut();
-    assert_eq!(
-        unsafe { fmi2DeSerializeFMUstate(fresh.c, bytes.as_ptr() as *const Fmi2Byte, n, &mut p) },
-        Fmi2Status::Ok
-    );
+    let (st, p) = fresh.deserialize(&bytes);
+    assert_eq!(st, Fmi2Status::Ok);
     assert_eq!(unsafe { fmi2SetFMUstate(fresh.c, p) }, Fmi2Status::Ok);
     assert_eq!(fly(&fresh, 25, 100), first);
     // A version-1 blob (the format before surfaces and gusts) is refused with a message.

@@ -258,6 +258,38 @@ impl Fmu {
         std::mem::take(&mut *self.messages.lock().unwrap())
     }
 
+    /// `fmi2GetFMUstate` (which must succeed).
+    pub fn get_state(&self) -> Fmi2FmuState {
+        let mut s: Fmi2FmuState = core::ptr::null_mut();
+        assert_eq!(unsafe { fmi2GetFMUstate(self.c, &mut s) }, Fmi2Status::Ok);
+        s
+    }
+
+    /// The bytes of saved state `s` (`fmi2SerializedFMUstateSize`, `fmi2SerializeFMUstate`,
+    /// which must succeed).
+    pub fn serialize(&self, s: Fmi2FmuState) -> Vec<u8> {
+        let mut n = 0usize;
+        assert_eq!(
+            unsafe { fmi2SerializedFMUstateSize(self.c, s, &mut n) },
+            Fmi2Status::Ok
+        );
+        let mut b = vec![0u8; n];
+        assert_eq!(
+            unsafe { fmi2SerializeFMUstate(self.c, s, b.as_mut_ptr() as *mut Fmi2Byte, n) },
+            Fmi2Status::Ok
+        );
+        b
+    }
+
+    /// `fmi2DeSerializeFMUstate` of `b`: the status and the state.
+    pub fn deserialize(&self, b: &[u8]) -> (Fmi2Status, Fmi2FmuState) {
+        let mut s: Fmi2FmuState = core::ptr::null_mut();
+        let st = unsafe {
+            fmi2DeSerializeFMUstate(self.c, b.as_ptr() as *const Fmi2Byte, b.len(), &mut s)
+        };
+        (st, s)
+    }
+
     pub fn state_names(&self) -> Vec<String> {
         self.model
             .states
