@@ -135,7 +135,7 @@ pub struct TableSpec {
     /// Start values of the controls when not trimming.
     pub control_starts: &'static [f64],
     /// Parameters with their start values.
-    pub params: &'static [(AircraftParam, Start)],
+    pub params: Vec<(AircraftParam, Start)>,
     /// The outputs that depend directly on controls, each by name with the names of its
     /// controls (every other output depends on states only).
     pub feedthrough: &'static [(&'static str, &'static [&'static str])],
@@ -223,7 +223,7 @@ pub fn build(spec: &TableSpec, envelope: &[EnvelopeLimit]) -> Vec<Variable<Aircr
         let row = Row::input(format!("input.wind_{axis}_fps"), description);
         t.push(row.unit(Some("ft/s")).start(Start::Real(0.0)), B::Wind(i));
     }
-    for &(p, start) in spec.params {
+    for &(p, start) in &spec.params {
         t.push(param_row(p).start(start), B::Param(p));
     }
     let continuous =
@@ -271,6 +271,18 @@ pub fn build(spec: &TableSpec, envelope: &[EnvelopeLimit]) -> Vec<Variable<Aircr
     t.0
 }
 
+/// The solver and recording parameters, the same for every aircraft.
+const SOLVER_PARAMS: [(AircraftParam, Start); 5] = [
+    (AircraftParam::Integrator, Start::Integer(2)),
+    (AircraftParam::InternalStep, Start::Real(0.01)),
+    (AircraftParam::StopOnEnvelopeExit, Start::Boolean(false)),
+    (
+        AircraftParam::GroundAlt,
+        Start::Real(acsim::simulation::DEFAULT_GROUND_ALT_FT),
+    ),
+    (AircraftParam::RecordingPath, Start::String("")),
+];
+
 /// The F-16's table spec.
 pub fn f16_spec() -> TableSpec {
     use acsim::f16_model::{CONTROL_INFO, OUTPUT_INFO, STATE_INFO};
@@ -279,28 +291,26 @@ pub fn f16_spec() -> TableSpec {
         controls: &CONTROL_INFO,
         outputs: &OUTPUT_INFO,
         control_starts: &[0.0; 4],
-        params: &[
-            (AircraftParam::Xcg, Start::Real(0.3)),
-            (AircraftParam::Vt, Start::Real(600.0)),
-            (AircraftParam::Alt, Start::Real(10_000.0)),
-            (AircraftParam::Heading, Start::Real(0.0)),
-            (AircraftParam::Gamma, Start::Real(0.0)),
-            (AircraftParam::Alpha, Start::Real(0.0)),
-            (AircraftParam::Power, Start::Real(0.0)),
-            (AircraftParam::TrimAtStart, Start::Boolean(true)),
-            (AircraftParam::InertiaForm, Start::Integer(0)),
-            (AircraftParam::Integrator, Start::Integer(2)),
-            (AircraftParam::InternalStep, Start::Real(0.01)),
-            (AircraftParam::StopOnEnvelopeExit, Start::Boolean(false)),
-            (
-                AircraftParam::GroundAlt,
-                Start::Real(acsim::simulation::DEFAULT_GROUND_ALT_FT),
-            ),
-            (AircraftParam::RecordingPath, Start::String("")),
-            (AircraftParam::Actuators, Start::Boolean(false)),
-            (AircraftParam::TurbulenceSeverity, Start::Integer(0)),
-            (AircraftParam::TurbulenceSeed, Start::Integer(1)),
-        ],
+        params: [
+            &[
+                (AircraftParam::Xcg, Start::Real(0.3)),
+                (AircraftParam::Vt, Start::Real(600.0)),
+                (AircraftParam::Alt, Start::Real(10_000.0)),
+                (AircraftParam::Heading, Start::Real(0.0)),
+                (AircraftParam::Gamma, Start::Real(0.0)),
+                (AircraftParam::Alpha, Start::Real(0.0)),
+                (AircraftParam::Power, Start::Real(0.0)),
+                (AircraftParam::TrimAtStart, Start::Boolean(true)),
+                (AircraftParam::InertiaForm, Start::Integer(0)),
+            ][..],
+            &SOLVER_PARAMS,
+            &[
+                (AircraftParam::Actuators, Start::Boolean(false)),
+                (AircraftParam::TurbulenceSeverity, Start::Integer(0)),
+                (AircraftParam::TurbulenceSeed, Start::Integer(1)),
+            ],
+        ]
+        .concat(),
         feedthrough: F16_FEEDTHROUGH,
     }
 }
@@ -308,7 +318,7 @@ pub fn f16_spec() -> TableSpec {
 /// The round-Earth F-16's table spec (`F16Round.fmu`).
 pub fn f16_round_spec() -> TableSpec {
     use acsim::round_earth::{OUTPUT_INFO, STATE_INFO};
-    let mut params: Vec<(AircraftParam, Start)> = f16_spec().params.to_vec();
+    let mut params = f16_spec().params;
     let at = params
         .iter()
         .position(|(p, _)| *p == AircraftParam::Alt)
@@ -321,7 +331,7 @@ pub fn f16_round_spec() -> TableSpec {
         controls: &acsim::f16_model::CONTROL_INFO,
         outputs: &OUTPUT_INFO,
         control_starts: &[0.0; 4],
-        params: Vec::leak(params),
+        params,
         feedthrough: F16_FEEDTHROUGH,
     }
 }
@@ -334,23 +344,19 @@ pub fn transport_spec() -> TableSpec {
         controls: &CONTROL_INFO,
         outputs: &OUTPUT_INFO,
         control_starts: &[0.0; 2],
-        params: &[
-            (AircraftParam::Xcg, Start::Real(0.25)),
-            (AircraftParam::Configuration, Start::Integer(0)),
-            (AircraftParam::Vt, Start::Real(500.0)),
-            (AircraftParam::Alt, Start::Real(0.0)),
-            (AircraftParam::Gamma, Start::Real(0.0)),
-            (AircraftParam::Alpha, Start::Real(0.0)),
-            (AircraftParam::TrimAtStart, Start::Boolean(true)),
-            (AircraftParam::Integrator, Start::Integer(2)),
-            (AircraftParam::InternalStep, Start::Real(0.01)),
-            (AircraftParam::StopOnEnvelopeExit, Start::Boolean(false)),
-            (
-                AircraftParam::GroundAlt,
-                Start::Real(acsim::simulation::DEFAULT_GROUND_ALT_FT),
-            ),
-            (AircraftParam::RecordingPath, Start::String("")),
-        ],
+        params: [
+            &[
+                (AircraftParam::Xcg, Start::Real(0.25)),
+                (AircraftParam::Configuration, Start::Integer(0)),
+                (AircraftParam::Vt, Start::Real(500.0)),
+                (AircraftParam::Alt, Start::Real(0.0)),
+                (AircraftParam::Gamma, Start::Real(0.0)),
+                (AircraftParam::Alpha, Start::Real(0.0)),
+                (AircraftParam::TrimAtStart, Start::Boolean(true)),
+            ][..],
+            &SOLVER_PARAMS,
+        ]
+        .concat(),
         // Thrust = f(VT)·throttle: direct feedthrough.
         feedthrough: &[("thrust_lbf", &["throttle"])],
     }
