@@ -46,12 +46,12 @@ STOP_TIME_S = 160.0
 
 
 def connections() -> list[tuple[str, str]]:
-    """The connections, read from their one definition in `fmu/src/system.rs`."""
-    text = (REPO / "fmu" / "src" / "system.rs").read_text(encoding="utf-8")
+    """The connections, read from their one definition in `fmu/src/models/system.rs`."""
+    text = (REPO / "fmu" / "src" / "models" / "system.rs").read_text(encoding="utf-8")
     block = text[text.index("pub const CONNECTIONS") : text.index("];", text.index("pub const CONNECTIONS"))]
     pairs = re.findall(r'\("([\w.]+)",\s*"([\w.]+)"\)', block)
     if len(pairs) != 15:
-        raise RuntimeError(f"expected 15 connections in fmu/src/system.rs, found {len(pairs)}")
+        raise RuntimeError(f"expected 15 connections in fmu/src/models/system.rs, found {len(pairs)}")
     return pairs
 
 
