@@ -1,5 +1,5 @@
 //! The 34 FMI 2.0 Co-Simulation functions. Each is a one-line forward to a safe method of
-//! [`Slave`], run by [`call`]: NULL/foreign instance check, `catch_unwind` (a panic becomes
+//! [`Slave`], run by `call`: NULL/foreign instance check, `catch_unwind` (a panic becomes
 //! `fmi2Fatal` and the instance enters *Error*), the state-machine check, and the one error
 //! path that logs the message and returns the status.
 #![allow(clippy::missing_safety_doc)]
