@@ -1,29 +1,18 @@
 //! The FMU through its C functions, called in-process as an importer calls them: results
 //! equal the core's `Simulation` bit for bit; the state machine, bad value references, bad
 //! values, saved and serialized states, end of flight, threads and the logger behave as
-//! FMI 2.0 and DESIGN §6 require.
+//! FMI 2.0 requires (and `fmu/README.md` describes).
 
 mod common;
 
 use acsim::trim::{trim, TrimOptions, TrimTarget};
-use acsim::{Aircraft, SimConfig, Simulation, Transport, F16};
+use acsim::{Aircraft, SimConfig, Simulation, Transport};
 use acsim_fmu::export::*;
-use acsim_fmu::ffi::*;
-use acsim_fmu::model_description::LOG_CATEGORIES;
-use common::Fmu;
+use acsim_fmu::fmi2::ffi::*;
+use acsim_fmu::fmi2::logger::LOG_CATEGORIES;
+use common::{native_f16, Fmu, INPUTS, TRIMS};
 
 const DT: f64 = 0.01;
-
-fn native_f16() -> Simulation<F16> {
-    let a = F16::new().with_xcg(0.3).unwrap();
-    let t = trim(
-        &a,
-        &TrimTarget::level(600.0, 10_000.0),
-        &TrimOptions::default(),
-    )
-    .unwrap();
-    Simulation::new(a, t.state, t.controls, 0.0, SimConfig::default()).unwrap()
-}
 
 /// Elevator increment of the doublet at time t (deg).
 fn doublet(t: f64) -> f64 {
@@ -43,20 +32,8 @@ fn trimmed_flight_with_an_input_signal_equals_the_core_bit_for_bit() {
     let mut sim = native_f16();
     let u0 = *sim.controls();
     // The trimmed controls are the inputs' values and the trim.* outputs.
-    let names = [
-        "input.throttle",
-        "input.elevator_deg",
-        "input.aileron_deg",
-        "input.rudder_deg",
-    ];
-    assert_eq!(fmu.get_real(&names), u0.to_vec());
-    let trims = [
-        "trim.throttle",
-        "trim.elevator_deg",
-        "trim.aileron_deg",
-        "trim.rudder_deg",
-    ];
-    assert_eq!(fmu.get_real(&trims), u0.to_vec());
+    assert_eq!(fmu.get_real(&INPUTS), u0.to_vec());
+    assert_eq!(fmu.get_real(&TRIMS), u0.to_vec());
     assert_eq!(fmu.states(), sim.state().to_vec());
     for k in 0..300u32 {
         let t = k as f64 * DT;
@@ -262,29 +239,15 @@ fn bad_communication_points_and_steps_are_errors_and_change_nothing() {
 struct SavedPtr(Fmi2FmuState);
 
 fn get_state(fmu: &Fmu) -> SavedPtr {
-    let mut s: Fmi2FmuState = core::ptr::null_mut();
-    assert_eq!(unsafe { fmi2GetFMUstate(fmu.c, &mut s) }, Fmi2Status::Ok);
-    SavedPtr(s)
+    SavedPtr(fmu.get_state())
 }
 
 fn serialize(fmu: &Fmu, s: &SavedPtr) -> Vec<u8> {
-    let mut n = 0usize;
-    assert_eq!(
-        unsafe { fmi2SerializedFMUstateSize(fmu.c, s.0, &mut n) },
-        Fmi2Status::Ok
-    );
-    let mut b = vec![0u8; n];
-    assert_eq!(
-        unsafe { fmi2SerializeFMUstate(fmu.c, s.0, b.as_mut_ptr() as *mut Fmi2Byte, n) },
-        Fmi2Status::Ok
-    );
-    b
+    fmu.serialize(s.0)
 }
 
 fn deserialize(fmu: &Fmu, b: &[u8]) -> (Fmi2Status, SavedPtr) {
-    let mut s: Fmi2FmuState = core::ptr::null_mut();
-    let st =
-        unsafe { fmi2DeSerializeFMUstate(fmu.c, b.as_ptr() as *const Fmi2Byte, b.len(), &mut s) };
+    let (st, s) = fmu.deserialize(b);
     (st, SavedPtr(s))
 }
 

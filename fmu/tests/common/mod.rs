@@ -5,9 +5,59 @@
 use std::ffi::{c_char, c_void, CStr, CString};
 use std::sync::Mutex;
 
+use acsim::trim::{trim, TrimOptions, TrimPoint, TrimTarget};
+use acsim::{SimConfig, Simulation, VarInfo, F16};
 use acsim_fmu::export::*;
-use acsim_fmu::ffi::*;
+use acsim_fmu::fmi2::ffi::*;
 use acsim_fmu::Model;
+
+/// The F-16 FMU's control inputs (core control order).
+pub const INPUTS: [&str; 4] = [
+    "input.throttle",
+    "input.elevator_deg",
+    "input.aileron_deg",
+    "input.rudder_deg",
+];
+/// The trimmed controls the F-16 FMU outputs.
+pub const TRIMS: [&str; 4] = [
+    "trim.throttle",
+    "trim.elevator_deg",
+    "trim.aileron_deg",
+    "trim.rudder_deg",
+];
+/// The control positions the F-16 sees.
+pub const SURFACES: [&str; 4] = [
+    "surface.throttle",
+    "surface.elevator_deg",
+    "surface.aileron_deg",
+    "surface.rudder_deg",
+];
+/// The autopilot FMU's commands (F-16 control order).
+pub const COMMANDS: [&str; 4] = [
+    "command.throttle",
+    "command.elevator_deg",
+    "command.aileron_deg",
+    "command.rudder_deg",
+];
+
+/// The F-16 at the FMU's default condition (xcg 0.3, trimmed level at 600 ft/s and
+/// 10 000 ft), and its trim.
+pub fn trimmed_f16() -> (F16, TrimPoint<F16>) {
+    let a = F16::new().with_xcg(0.3).unwrap();
+    let t = trim(
+        &a,
+        &TrimTarget::level(600.0, 10_000.0),
+        &TrimOptions::default(),
+    )
+    .unwrap();
+    (a, t)
+}
+
+/// The core's flight the F-16 FMU flies with its defaults: [`trimmed_f16`] from t = 0.
+pub fn native_f16() -> Simulation<F16> {
+    let (a, t) = trimmed_f16();
+    Simulation::new(a, t.state, t.controls, 0.0, SimConfig::default()).unwrap()
+}
 
 /// A message received by [`collect_logger`].
 #[derive(Debug, Clone, PartialEq)]
@@ -76,10 +126,28 @@ pub fn collect_logger() -> Fmi2CallbackLogger {
     })
 }
 
+/// What the tests read of a model's variable table, whatever its binding type.
+#[derive(Debug, Clone)]
+pub struct Names {
+    /// (name, value reference) of every variable.
+    pub variables: Vec<(String, u32)>,
+    /// The core's states.
+    pub states: &'static [VarInfo],
+}
+
+impl Names {
+    fn of<B>(m: &Model<B>) -> Names {
+        Names {
+            variables: m.variables.iter().map(|v| (v.name.clone(), v.vr)).collect(),
+            states: m.states,
+        }
+    }
+}
+
 /// One instance, freed on drop.
 pub struct Fmu {
     pub c: Fmi2Component,
-    pub model: &'static Model,
+    pub model: Names,
     pub messages: Box<Messages>,
     _callbacks: Box<Fmi2CallbackFunctions>,
 }
@@ -89,12 +157,12 @@ unsafe impl Send for Fmu {}
 
 impl Fmu {
     /// Instantiate `model` (Co-Simulation) with the collecting logger.
-    pub fn new(model: &'static Model, logging_on: bool) -> Fmu {
+    pub fn new<B>(model: &'static Model<B>, logging_on: bool) -> Fmu {
         Fmu::with_guid(model, &model.guid, logging_on).expect("fmi2Instantiate returned NULL")
     }
 
     /// Instantiate with an explicit GUID (NULL → None).
-    pub fn with_guid(model: &'static Model, guid: &str, logging_on: bool) -> Option<Fmu> {
+    pub fn with_guid<B>(model: &'static Model<B>, guid: &str, logging_on: bool) -> Option<Fmu> {
         let messages: Box<Messages> = Box::default();
         let callbacks = Box::new(Fmi2CallbackFunctions {
             logger: collect_logger(),
@@ -118,7 +186,7 @@ impl Fmu {
         };
         (!c.is_null()).then_some(Fmu {
             c,
-            model,
+            model: Names::of(model),
             messages,
             _callbacks: callbacks,
         })
@@ -129,9 +197,9 @@ impl Fmu {
         self.model
             .variables
             .iter()
-            .find(|v| v.name == name)
+            .find(|v| v.0 == name)
             .unwrap_or_else(|| panic!("no variable {name}"))
-            .vr
+            .1
     }
 
     pub fn set_real(&self, names: &[&str], values: &[f64]) -> Fmi2Status {
@@ -188,6 +256,38 @@ impl Fmu {
 
     pub fn take_messages(&self) -> Vec<Message> {
         std::mem::take(&mut *self.messages.lock().unwrap())
+    }
+
+    /// `fmi2GetFMUstate` (which must succeed).
+    pub fn get_state(&self) -> Fmi2FmuState {
+        let mut s: Fmi2FmuState = core::ptr::null_mut();
+        assert_eq!(unsafe { fmi2GetFMUstate(self.c, &mut s) }, Fmi2Status::Ok);
+        s
+    }
+
+    /// The bytes of saved state `s` (`fmi2SerializedFMUstateSize`, `fmi2SerializeFMUstate`,
+    /// which must succeed).
+    pub fn serialize(&self, s: Fmi2FmuState) -> Vec<u8> {
+        let mut n = 0usize;
+        assert_eq!(
+            unsafe { fmi2SerializedFMUstateSize(self.c, s, &mut n) },
+            Fmi2Status::Ok
+        );
+        let mut b = vec![0u8; n];
+        assert_eq!(
+            unsafe { fmi2SerializeFMUstate(self.c, s, b.as_mut_ptr() as *mut Fmi2Byte, n) },
+            Fmi2Status::Ok
+        );
+        b
+    }
+
+    /// `fmi2DeSerializeFMUstate` of `b`: the status and the state.
+    pub fn deserialize(&self, b: &[u8]) -> (Fmi2Status, Fmi2FmuState) {
+        let mut s: Fmi2FmuState = core::ptr::null_mut();
+        let st = unsafe {
+            fmi2DeSerializeFMUstate(self.c, b.as_ptr() as *const Fmi2Byte, b.len(), &mut s)
+        };
+        (st, s)
     }
 
     pub fn state_names(&self) -> Vec<String> {
