@@ -1,4 +1,4 @@
-//! Bindings of the tasks ([`crate::tasks`]) for the Gymnasium envs: `Task` (one episode, used
+//! Bindings of the tasks ([`crate::tasks`], [`crate::episode`], [`crate::batch`]) for the Gymnasium envs: `Task` (one episode, used
 //! by the single env) and `TaskBatch` (many, used by the native vector env). Both run the same
 //! Rust task code; Python supplies the random numbers and the output arrays.
 
@@ -12,11 +12,12 @@ use pyo3::intern;
 use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyDictMethods, PyString};
 
+use crate::batch::{Batch, BatchOut};
+use crate::config::{info_layout, Overrides, TaskConfig, TaskError, N_ACTIONS, N_RANDOM};
+use crate::episode::{Episode, Task};
 use crate::errors::{value, Result};
 use crate::recorder::EpisodeRecorder;
-use crate::tasks::{
-    info_layout, Batch, BatchOut, Episode, Overrides, Task, TaskConfig, TaskError, TaskKind,
-};
+use crate::tasks::TaskKind;
 use acsim::turbulence::Severity;
 
 fn kind_of(name: &str) -> Result<TaskKind> {
@@ -208,7 +209,7 @@ pub fn task_layout(
     let k = kind_of(task)?;
     Ok((
         k.obs_names().to_vec(),
-        k.reward_terms().to_vec(),
+        k.rewards().iter().map(|t| t.name).collect(),
         k.target_names().to_vec(),
     ))
 }
@@ -285,9 +286,9 @@ impl PyTask {
         );
         let task = py.detach(|| Task::new(kind, c))?;
         let reward_keys = kind
-            .reward_terms()
+            .rewards()
             .iter()
-            .map(|t| PyString::intern(py, &format!("reward_{t}")).unbind())
+            .map(|t| PyString::intern(py, &format!("reward_{}", t.name)).unbind())
             .collect();
         Ok(PyTask {
             task,
@@ -451,7 +452,7 @@ impl PyTaskBatch {
             actuators,
         );
         let n = rand.shape()[0];
-        shape2("rand", rand.shape(), n, crate::tasks::N_RANDOM)?;
+        shape2("rand", rand.shape(), n, N_RANDOM)?;
         let r = rand.as_slice()?;
         let batch = py.detach(|| -> Result<Batch> {
             let task = Task::new(kind, c)?;
@@ -483,7 +484,7 @@ impl PyTaskBatch {
             },
         };
         let n = self.batch.len();
-        shape2("rand", rand.shape(), n, crate::tasks::N_RANDOM)?;
+        shape2("rand", rand.shape(), n, N_RANDOM)?;
         shape2("obs", obs.shape(), n, kind.obs_len())?;
         shape2("info", info.shape(), n, kind.info_len())?;
         let m = match &mask {
@@ -520,8 +521,8 @@ impl PyTaskBatch {
             Some(o) if !o.is_none() => row_options(kind, o, n)?,
             _ => Vec::new(),
         };
-        shape2("actions", actions.shape(), n, crate::tasks::N_ACTIONS)?;
-        shape2("rand", rand.shape(), n, crate::tasks::N_RANDOM)?;
+        shape2("actions", actions.shape(), n, N_ACTIONS)?;
+        shape2("rand", rand.shape(), n, N_RANDOM)?;
         shape2("obs", obs.shape(), n, kind.obs_len())?;
         shape2("info", info.shape(), n, kind.info_len())?;
         let a = actions.as_slice()?;

@@ -32,7 +32,7 @@ value_errors!(
     acsim::TrimError,
     acsim::DataError,
     acsim::linearize::UnknownVariable,
-    crate::tasks::TaskError,
+    crate::config::TaskError,
     acsim::control::ControlError,
     numpy::AsSliceError,
     numpy::BorrowError,

@@ -3,13 +3,17 @@
 //!
 //! The bindings are thin: each function extracts its arguments, calls the core with the GIL
 //! released (`py.detach`) and converts the result; core errors become Python exceptions in one
-//! place ([`errors`]). The task logic of the Gymnasium envs — observation, reward,
-//! termination, reset sampling — is plain Rust in [`tasks`], shared by the single env and the
-//! native vector env.
+//! place ([`errors`]). The task logic of the Gymnasium envs is plain Rust, shared by the single
+//! env and the native vector env: one file per task in [`tasks`] (observation entries, reward
+//! table, targets, reset sampling), the episode engine in [`episode`], the threaded batch in
+//! [`batch`], their settings and errors in [`config`].
 #![warn(missing_docs)]
 
 pub mod autopilot;
+pub mod batch;
+pub mod config;
 pub mod envs;
+pub mod episode;
 pub mod errors;
 pub mod model;
 pub mod recorder;
@@ -42,13 +46,13 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
         "STATE_UNITS",
         STATE_INFO.iter().map(|v| v.unit).collect::<Vec<_>>(),
     )?;
-    m.add("N_RANDOM", tasks::N_RANDOM)?;
-    m.add("N_ACTIONS", tasks::N_ACTIONS)?;
-    m.add("OBS_CLIP", tasks::OBS_CLIP)?;
-    m.add("TERMINATION_REASONS", tasks::REASON_NAMES.to_vec())?;
+    m.add("N_RANDOM", config::N_RANDOM)?;
+    m.add("N_ACTIONS", config::N_ACTIONS)?;
+    m.add("OBS_CLIP", config::OBS_CLIP)?;
+    m.add("TERMINATION_REASONS", config::REASON_NAMES.to_vec())?;
     m.add("HAS_RERUN", recorder::AVAILABLE)?;
     {
-        use tasks::info_layout as l;
+        use config::info_layout as l;
         let d = pyo3::types::PyDict::new(m.py());
         for (k, v) in [
             ("t_s", l::T_S),

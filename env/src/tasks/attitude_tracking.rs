@@ -1,0 +1,87 @@
+//! `acsim/F16AttitudeTracking-v0` (`env/python/acsim/envs/attitude_tracking.py`): track roll
+//! and pitch commands that change every [`COMMAND_PERIOD_S`].
+
+use core::f64::consts::{FRAC_PI_4, PI};
+
+use acsim::rigid_body::idx;
+
+use crate::config::{Reason, TaskError, MAX_TERMS, N_STATES};
+use crate::tasks::contract::{
+    all_finite, obs_names, wrap_pi, Goal, RewardTerm, Sampler, StepInfo, TaskDef, N_COMMANDS,
+};
+
+/// Duration of one attitude command, s.
+pub const COMMAND_PERIOD_S: f64 = 5.0;
+
+/// The attitude-tracking task.
+#[derive(Debug)]
+pub struct AttitudeTracking;
+
+/// Reward table: `alive + roll + pitch + sideslip + smoothness`, between 0 and 1.
+pub const REWARDS: [RewardTerm; 5] = [
+    RewardTerm::alive(1.0),
+    RewardTerm::penalty("roll", 0.4, "|φ − φ_cmd|", FRAC_PI_4, "rad"),
+    RewardTerm::penalty("pitch", 0.4, "|θ − θ_cmd|", 0.25, "rad"),
+    RewardTerm::penalty("sideslip", 0.1, "|β|", 0.1, "rad"),
+    RewardTerm::smoothness(0.1),
+];
+
+impl TaskDef for AttitudeTracking {
+    fn name(&self) -> &'static str {
+        "attitude_tracking"
+    }
+    fn obs_names(&self) -> &'static [&'static str] {
+        obs_names!("roll_error", "pitch_error", "roll_command", "pitch_command")
+    }
+    fn rewards(&self) -> &'static [RewardTerm] {
+        &REWARDS
+    }
+    fn target_names(&self) -> &'static [&'static str] {
+        &["phi_rad", "theta_rad"]
+    }
+    fn sample(&self, _x: &[f64; N_STATES], trim: &[f64; N_STATES], s: &Sampler, goal: &mut Goal) {
+        let deg = PI / 180.0;
+        let theta0 = trim[idx::THETA];
+        for (k, c) in goal.commands.iter_mut().enumerate() {
+            c[0] = s.u(13 + 2 * k, 45.0 * deg);
+            c[1] = theta0 + s.u(14 + 2 * k, 10.0 * deg);
+        }
+    }
+    fn set_commands(&self, goal: &mut Goal, cs: &[[f64; 2]]) -> Result<(), TaskError> {
+        if cs.is_empty() || cs.len() > N_COMMANDS || !cs.iter().all(|c| all_finite(c)) {
+            return Err(TaskError::Options(format!(
+                "`commands` must be 1 to {N_COMMANDS} finite (phi_rad, theta_rad) pairs"
+            )));
+        }
+        goal.commands[..cs.len()].copy_from_slice(cs);
+        goal.n_commands = cs.len();
+        Ok(())
+    }
+    fn update_target(&self, goal: &mut Goal, steps: u64, dt_s: f64) {
+        let per = (COMMAND_PERIOD_S / dt_s).round().max(1.0) as u64;
+        let c = goal.commands[((steps / per) as usize) % goal.n_commands];
+        goal.target[0] = c[0];
+        goal.target[1] = c[1];
+    }
+    fn score(
+        &self,
+        st: &StepInfo,
+        reason: Reason,
+        goal: &mut Goal,
+        t: &mut [f64; MAX_TERMS],
+    ) -> Reason {
+        let x = st.x;
+        t[0] = REWARDS[0].weight;
+        t[1] = REWARDS[1].penalize(wrap_pi(x[idx::PHI] - goal.target[0]));
+        t[2] = REWARDS[2].penalize(x[idx::THETA] - goal.target[1]);
+        t[3] = REWARDS[3].penalize(x[idx::BETA]);
+        t[4] = REWARDS[4].penalize(st.dact);
+        reason
+    }
+    fn write_obs(&self, x: &[f64; N_STATES], goal: &Goal, v: &mut [f64]) {
+        v[0] = wrap_pi(x[idx::PHI] - goal.target[0]);
+        v[1] = (x[idx::THETA] - goal.target[1]) / 0.5;
+        v[2] = goal.target[0];
+        v[3] = goal.target[1] / 0.5;
+    }
+}
