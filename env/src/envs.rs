@@ -13,7 +13,11 @@ use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyDictMethods, PyString};
 
 use crate::batch::{Batch, BatchOut};
-use crate::config::{info_layout, Overrides, TaskConfig, TaskError, N_ACTIONS, N_RANDOM};
+use crate::config::{
+    info_layout, Overrides, TaskConfig, TaskError, DEFAULT_ACTUATORS, DEFAULT_AGENT_HZ,
+    DEFAULT_RESET_NOISE_SCALE, DEFAULT_SIM_HZ, DEFAULT_TRIM_ALT_FT, DEFAULT_TRIM_VT_FPS,
+    DEFAULT_XCG, N_ACTIONS, N_RANDOM,
+};
 use crate::episode::{Episode, Task};
 use crate::errors::{value, Result};
 use crate::recorder::EpisodeRecorder;
@@ -214,6 +218,25 @@ pub fn task_layout(
     ))
 }
 
+/// The reward table of a task, in `info` order: one dict per term with `name`, `kind`
+/// (`alive`, `penalty`, `progress`, `bonus`), `weight`, `scale` (NaN without a fixed scale),
+/// `unit` and `error` (what it measures). The env docstrings render from it.
+#[pyfunction]
+pub fn task_rewards<'py>(py: Python<'py>, task: &str) -> Result<Vec<Bound<'py, PyDict>>> {
+    let rows = kind_of(task)?.rewards().iter().map(|t| -> PyResult<_> {
+        let d = PyDict::new(py);
+        d.set_item("name", t.name)?;
+        d.set_item("kind", t.kind.name())?;
+        d.set_item("weight", t.weight)?;
+        d.set_item("scale", t.scale)?;
+        d.set_item("unit", t.unit)?;
+        d.set_item("error", t.error)?;
+        Ok(d)
+    });
+    rows.collect::<PyResult<_>>()
+        .map_err(|e| crate::errors::Error::Value(e.to_string()))
+}
+
 /// One episode of a task (the single env's engine).
 #[pyclass(module = "acsim._core", name = "Task")]
 #[derive(Debug)]
@@ -260,8 +283,9 @@ impl PyTask {
 #[pymethods]
 impl PyTask {
     #[new]
-    #[pyo3(signature = (task, *, agent_hz = 10.0, sim_hz = 100.0, xcg = 0.3,
-        trim_vt_fps = 500.0, trim_alt_ft = 10000.0, reset_noise_scale = 1.0, actuators = true))]
+    #[pyo3(signature = (task, *, agent_hz = DEFAULT_AGENT_HZ, sim_hz = DEFAULT_SIM_HZ,
+        xcg = DEFAULT_XCG, trim_vt_fps = DEFAULT_TRIM_VT_FPS, trim_alt_ft = DEFAULT_TRIM_ALT_FT,
+        reset_noise_scale = DEFAULT_RESET_NOISE_SCALE, actuators = DEFAULT_ACTUATORS))]
     #[allow(clippy::too_many_arguments)]
     fn new(
         py: Python<'_>,
@@ -424,8 +448,9 @@ fn shape2(what: &str, a: &[usize], rows: usize, cols: usize) -> Result<()> {
 impl PyTaskBatch {
     #[new]
     #[pyo3(signature = (task, rand, *, max_episode_steps = None, num_threads = 1,
-        agent_hz = 10.0, sim_hz = 100.0, xcg = 0.3, trim_vt_fps = 500.0,
-        trim_alt_ft = 10000.0, reset_noise_scale = 1.0, actuators = true))]
+        agent_hz = DEFAULT_AGENT_HZ, sim_hz = DEFAULT_SIM_HZ, xcg = DEFAULT_XCG,
+        trim_vt_fps = DEFAULT_TRIM_VT_FPS, trim_alt_ft = DEFAULT_TRIM_ALT_FT,
+        reset_noise_scale = DEFAULT_RESET_NOISE_SCALE, actuators = DEFAULT_ACTUATORS))]
     #[allow(clippy::too_many_arguments)]
     fn new(
         py: Python<'_>,

@@ -475,8 +475,12 @@ impl Task {
             trim_vt_fps,
             dt_s: self.dt_s,
         };
+        let mut e = [0.0; MAX_TERMS];
+        reason = def.errors(&info, reason, &mut ep.goal, &mut e);
         let mut t = [0.0; MAX_TERMS];
-        reason = def.score(&info, reason, &mut ep.goal, &mut t);
+        for ((t, term), e) in t.iter_mut().zip(def.rewards()).zip(e) {
+            *t = term.value(e);
+        }
         if reason == Reason::Running || reason == Reason::Success {
             def.update_target(&mut ep.goal, ep.steps, self.dt_s);
         }

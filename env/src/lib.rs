@@ -17,6 +17,7 @@ pub mod episode;
 pub mod errors;
 pub mod model;
 pub mod recorder;
+pub mod simulation;
 pub mod tasks;
 
 use acsim::f16_model::{CONTROL_INFO, OUTPUT_INFO, STATE_INFO};
@@ -32,12 +33,13 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<model::PyF16>()?;
     m.add_class::<model::PyTrimResult>()?;
     m.add_class::<model::PyLinearModel>()?;
-    m.add_class::<model::PySimulation>()?;
+    m.add_class::<simulation::PySimulation>()?;
     m.add_class::<model::PyTrajectory>()?;
     m.add_class::<autopilot::PyAutopilot>()?;
     m.add_class::<envs::PyTask>()?;
     m.add_class::<envs::PyTaskBatch>()?;
     m.add_function(wrap_pyfunction!(envs::task_layout, m)?)?;
+    m.add_function(wrap_pyfunction!(envs::task_rewards, m)?)?;
     m.add_function(wrap_pyfunction!(model::gravity, m)?)?;
     m.add("STATE_NAMES", names(&STATE_INFO))?;
     m.add("CONTROL_NAMES", names(&CONTROL_INFO))?;
@@ -51,6 +53,18 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add("OBS_CLIP", config::OBS_CLIP)?;
     m.add("TERMINATION_REASONS", config::REASON_NAMES.to_vec())?;
     m.add("HAS_RERUN", recorder::AVAILABLE)?;
+    {
+        let c = config::TaskConfig::default();
+        let d = pyo3::types::PyDict::new(m.py());
+        d.set_item("agent_hz", c.agent_hz)?;
+        d.set_item("sim_hz", c.sim_hz)?;
+        d.set_item("xcg", c.xcg)?;
+        d.set_item("trim_vt_fps", c.trim_vt_fps)?;
+        d.set_item("trim_alt_ft", c.trim_alt_ft)?;
+        d.set_item("reset_noise_scale", c.reset_noise_scale)?;
+        d.set_item("actuators", c.actuators)?;
+        m.add("ENV_DEFAULTS", d)?;
+    }
     {
         use config::info_layout as l;
         let d = pyo3::types::PyDict::new(m.py());

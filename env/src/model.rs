@@ -1,17 +1,12 @@
-//! The engineers' API: the F-16 model, trim, linearization, simulation and trajectories.
+//! The engineers' API: the F-16 model, trim, linearization and trajectories (the simulation
+//! is in [`crate::simulation`]).
 //!
 //! Each method extracts its arguments, calls the core with the GIL released and converts the
 //! result; errors go through [`crate::errors`].
 
 use acsim::f16_model::{CONTROL_INFO, OUTPUT_INFO, STATE_INFO};
-use acsim::flat_quaternion::{FlatQuaternion, QuatState};
 use acsim::linearize;
-use acsim::round_earth::{RoundEarth, RoundState};
-use acsim::turbulence::{Dryden, Severity};
-use acsim::{
-    Aircraft, Integrator, SimConfig, StateVector, TrimKind, TrimOptions, TrimPoint, TrimTarget,
-    VarInfo, F16,
-};
+use acsim::{Aircraft, TrimKind, TrimOptions, TrimPoint, TrimTarget, VarInfo, F16};
 use numpy::{PyArray1, PyArray2, PyReadonlyArray1};
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
@@ -22,12 +17,17 @@ type Array1<'py> = Bound<'py, PyArray1<f64>>;
 
 /// Copy a 1-D float64 array of exactly `N` values into a fixed array, naming the argument.
 pub fn fixed<const N: usize>(what: &str, a: &PyReadonlyArray1<'_, f64>) -> Result<[f64; N]> {
-    let s = a.as_slice()?;
+    fixed_slice(what, a.as_slice()?)
+}
+
+/// Copy exactly `N` values into a fixed array, naming the argument.
+pub fn fixed_slice<const N: usize>(what: &str, s: &[f64]) -> Result<[f64; N]> {
     s.try_into()
         .map_err(|_| value(format!("{what}: expected {N} values, got {}", s.len())))
 }
 
-fn names(info: &[VarInfo]) -> Vec<&'static str> {
+/// The names of a variable table.
+pub fn names(info: &[VarInfo]) -> Vec<&'static str> {
     info.iter().map(|v| v.name).collect()
 }
 
@@ -310,346 +310,6 @@ impl PyLinearModel {
     }
 }
 
-/// The equations of motion a [`PySimulation`] flies.
-#[derive(Debug, Clone)]
-enum Sim {
-    /// Flat Earth, Euler angles (the book's 13 states).
-    Flat(acsim::Simulation<F16>),
-    /// Flat Earth, quaternion attitude (14 states).
-    Quaternion(acsim::Simulation<FlatQuaternion<F16>>),
-    /// Round, rotating WGS-84 Earth (15 states).
-    Round(acsim::Simulation<RoundEarth<F16>>),
-}
-
-/// Evaluate `$body` with `$s` bound to the simulation, whatever its equations.
-macro_rules! on_sim {
-    ($sim:expr, $s:ident => $body:expr) => {
-        match $sim {
-            Sim::Flat($s) => $body,
-            Sim::Quaternion($s) => $body,
-            Sim::Round($s) => $body,
-        }
-    };
-}
-
-/// A state of `A` from `v` (exactly its length), naming the argument.
-fn state_of<S: StateVector>(what: &str, v: &[f64]) -> Result<S> {
-    S::from_slice(v).ok_or_else(|| {
-        value(format!(
-            "{what}: expected {} values, got {}",
-            S::LEN,
-            v.len()
-        ))
-    })
-}
-
-/// The Dryden generator for a severity name (None or "none": calm air).
-fn dryden(aircraft: &F16, turbulence: Option<&str>, seed: u64) -> Result<Option<Dryden>> {
-    let Some(name) = turbulence else {
-        return Ok(None);
-    };
-    let severity = Severity::from_name(name).map_err(|e| value(e.to_string()))?;
-    if severity == Severity::None {
-        return Ok(None);
-    }
-    let d = Dryden::new(severity, aircraft.data().constants.span_ft, seed)
-        .map_err(|e| value(e.to_string()))?;
-    Ok(Some(d))
-}
-
-/// A time simulation of the F-16 with fixed-step (or adaptive RK45) integration, over a
-/// flat Earth (Euler-angle or quaternion attitude) or the round, rotating Earth, with
-/// optional surface actuators, steady wind and Dryden turbulence.
-#[pyclass(module = "acsim._core", name = "Simulation")]
-#[derive(Debug, Clone)]
-pub struct PySimulation {
-    inner: Sim,
-}
-
-#[pymethods]
-impl PySimulation {
-    #[new]
-    #[pyo3(signature = (aircraft, state, controls, *, t0_s = 0.0, integrator = "rk4",
-        max_step_s = 0.01, actuators = false, turbulence = None, seed = 0,
-        wind_ned_fps = None, earth = "flat", attitude = None, lat_deg = None, lon_deg = None))]
-    #[allow(clippy::too_many_arguments)]
-    fn new(
-        py: Python<'_>,
-        aircraft: &PyF16,
-        state: PyReadonlyArray1<'_, f64>,
-        controls: PyReadonlyArray1<'_, f64>,
-        t0_s: f64,
-        integrator: &str,
-        max_step_s: f64,
-        actuators: bool,
-        turbulence: Option<&str>,
-        seed: u64,
-        wind_ned_fps: Option<[f64; 3]>,
-        earth: &str,
-        attitude: Option<&str>,
-        lat_deg: Option<f64>,
-        lon_deg: Option<f64>,
-    ) -> Result<Self> {
-        let integrator = Integrator::from_name(integrator).ok_or_else(|| {
-            value(format!(
-                "unknown integrator `{integrator}` (expected euler, rk2, rk4 or rk45)"
-            ))
-        })?;
-        let x = state.as_slice()?;
-        let u: [f64; 4] = fixed("controls", &controls)?;
-        let config = SimConfig {
-            integrator,
-            max_step_s,
-            ..SimConfig::default()
-        };
-        let mut ac = aircraft.inner.clone();
-        if let Some(w) = wind_ned_fps {
-            ac = ac
-                .with_wind_ned_fps(w)
-                .map_err(|e| value(format!("wind_ned_fps: {e}")))?;
-        }
-        let turb = dryden(&ac, turbulence, seed)?;
-        let acts = if actuators {
-            acsim::actuator::f16_actuators()
-        } else {
-            Vec::new()
-        };
-        let round = match earth {
-            "flat" => false,
-            "round" => true,
-            other => {
-                return Err(value(format!(
-                    "unknown earth `{other}` (expected flat or round)"
-                )))
-            }
-        };
-        let quaternion = match (attitude, round) {
-            (None | Some("euler"), false) => false,
-            (Some("quaternion"), false) | (None | Some("quaternion"), true) => true,
-            (Some("euler"), true) => {
-                return Err(value(
-                    "the round-Earth equations use quaternion attitude: leave `attitude` out \
-                     or pass attitude=\"quaternion\"",
-                ))
-            }
-            (Some(other), _) => {
-                return Err(value(format!(
-                    "unknown attitude `{other}` (expected euler or quaternion)"
-                )))
-            }
-        };
-        if !round && (lat_deg.is_some() || lon_deg.is_some()) {
-            return Err(value("lat_deg and lon_deg need earth=\"round\""));
-        }
-        let inner = py.detach(|| -> Result<Sim> {
-            Ok(if round {
-                let model = RoundEarth::new(ac);
-                let x0: RoundState = if x.len() == 13 {
-                    let flat: [f64; 13] = x.try_into().expect("13 values");
-                    model
-                        .state_from_flat(&flat, lat_deg.unwrap_or(0.0), lon_deg.unwrap_or(0.0), 0.0)
-                        .map_err(|e| value(e.to_string()))?
-                } else {
-                    state_of("state (13 flat-Earth or 15 round-Earth values)", x)?
-                };
-                let sim = acsim::Simulation::new(model, x0, u, t0_s, config)?
-                    .with_actuators(acts)?
-                    .with_turbulence(turb)?;
-                Sim::Round(sim)
-            } else if quaternion {
-                let x0: QuatState = if x.len() == 13 {
-                    FlatQuaternion::<F16>::from_euler_state(&x.try_into().expect("13 values"))
-                } else {
-                    state_of("state (13 Euler or 14 quaternion values)", x)?
-                };
-                let sim = acsim::Simulation::new(FlatQuaternion::new(ac), x0, u, t0_s, config)?
-                    .with_actuators(acts)?
-                    .with_turbulence(turb)?;
-                Sim::Quaternion(sim)
-            } else {
-                let x0: [f64; 13] = state_of("state", x)?;
-                let sim = acsim::Simulation::new(ac, x0, u, t0_s, config)?
-                    .with_actuators(acts)?
-                    .with_turbulence(turb)?;
-                Sim::Flat(sim)
-            })
-        })?;
-        Ok(PySimulation { inner })
-    }
-
-    /// Simulation time, s.
-    #[getter]
-    fn time_s(&self) -> f64 {
-        on_sim!(&self.inner, s => s.time_s())
-    }
-
-    /// True once the simulation has ended (ground contact).
-    #[getter]
-    fn ended(&self) -> bool {
-        on_sim!(&self.inner, s => s.end_event().is_some())
-    }
-
-    /// Events so far (envelope exits and re-entries, ground contact), as text.
-    #[getter]
-    fn events(&self) -> Vec<String> {
-        on_sim!(&self.inner, s => s.events().iter().map(|e| e.to_string()).collect())
-    }
-
-    /// The equations of motion: `flat` or `round`.
-    #[getter]
-    fn earth(&self) -> &'static str {
-        match self.inner {
-            Sim::Round(_) => "round",
-            _ => "flat",
-        }
-    }
-
-    /// The attitude representation: `euler` or `quaternion`.
-    #[getter]
-    fn attitude(&self) -> &'static str {
-        match self.inner {
-            Sim::Flat(_) => "euler",
-            _ => "quaternion",
-        }
-    }
-
-    /// True when the surfaces are driven through the F-16 actuators.
-    #[getter]
-    fn actuators(&self) -> bool {
-        on_sim!(&self.inner, s => !s.actuators().is_empty())
-    }
-
-    /// Turbulence severity (`light`, `moderate`, `severe`), or None in calm air.
-    #[getter]
-    fn turbulence(&self) -> Option<&'static str> {
-        on_sim!(&self.inner, s => s.turbulence().map(|t| t.severity().name()))
-    }
-
-    /// Steady wind, NED, ft/s.
-    #[getter]
-    fn wind_ned_fps(&self) -> [f64; 3] {
-        match &self.inner {
-            Sim::Flat(s) => s.aircraft().wind_ned_fps(),
-            Sim::Quaternion(s) => s.aircraft().airframe().wind_ned_fps(),
-            Sim::Round(s) => s.aircraft().airframe().wind_ned_fps(),
-        }
-    }
-
-    /// State names of these equations, in state-vector order.
-    #[getter]
-    fn state_names(&self) -> Vec<&'static str> {
-        on_sim!(&self.inner, s => names(s.aircraft().state_info()))
-    }
-
-    /// Output names of these equations, in output-vector order.
-    #[getter]
-    fn output_names(&self) -> Vec<&'static str> {
-        on_sim!(&self.inner, s => names(s.aircraft().output_info()))
-    }
-
-    /// The current state (core units; `state_names`).
-    fn get_state<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray1<f64>> {
-        on_sim!(&self.inner, s => PyArray1::from_slice(py, s.state().as_slice()))
-    }
-
-    /// Replace the state (this model's length; validated; clears the end and envelope flags).
-    fn set_state(&mut self, state: PyReadonlyArray1<'_, f64>) -> Result<()> {
-        let x = state.as_slice()?;
-        on_sim!(&mut self.inner, s => Ok(s.set_state(state_of("state", x)?)?))
-    }
-
-    /// The current control commands.
-    fn get_controls<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray1<f64>> {
-        on_sim!(&self.inner, s => PyArray1::from_slice(py, s.controls()))
-    }
-
-    /// The control positions the aircraft sees: the actuator states (equal to the commands
-    /// without actuators), in control order.
-    #[getter]
-    fn surfaces<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray1<f64>> {
-        on_sim!(&self.inner, s => PyArray1::from_slice(py, s.surfaces()))
-    }
-
-    /// Outputs at the current state and surfaces (`output_names`).
-    fn get_outputs<'py>(&self, py: Python<'py>) -> Result<Bound<'py, PyArray1<f64>>> {
-        on_sim!(&self.inner, s => {
-            let d = s.derivatives()?;
-            Ok(PyArray1::from_slice(py, d.outputs.as_slice()))
-        })
-    }
-
-    /// Replace the controls (held until the next call).
-    fn set_controls(&mut self, controls: PyReadonlyArray1<'_, f64>) -> Result<()> {
-        let u: [f64; 4] = fixed("controls", &controls)?;
-        on_sim!(&mut self.inner, s => Ok(s.set_controls(u)?))
-    }
-
-    /// Advance by `dt_s` with the controls held; returns True while running, False once
-    /// ended (ground contact).
-    fn step(&mut self, py: Python<'_>, dt_s: f64) -> Result<bool> {
-        let sim = &mut self.inner;
-        let status = py.detach(|| on_sim!(sim, s => s.step(dt_s)))?;
-        Ok(status == acsim::StepStatus::Running)
-    }
-
-    /// Fly `duration_s` in steps of `dt_s` with the controls held (or set first to
-    /// `controls`), recording every step; returns the trajectory (initial sample included).
-    #[pyo3(signature = (duration_s, dt_s, controls = None))]
-    fn run(
-        &mut self,
-        py: Python<'_>,
-        duration_s: f64,
-        dt_s: f64,
-        controls: Option<PyReadonlyArray1<'_, f64>>,
-    ) -> Result<PyTrajectory> {
-        if let Some(c) = controls {
-            let u: [f64; 4] = fixed("controls", &c)?;
-            on_sim!(&mut self.inner, s => s.set_controls(u))?;
-        }
-        let sim = &mut self.inner;
-        let traj = py.detach(|| on_sim!(sim, s => run_recorded(s, duration_s, dt_s)))?;
-        Ok(PyTrajectory { inner: traj })
-    }
-
-    fn __repr__(&self) -> String {
-        format!(
-            "Simulation(t_s={}, earth={:?}, attitude={:?}, actuators={}, turbulence={:?})",
-            self.time_s(),
-            self.earth(),
-            self.attitude(),
-            self.actuators(),
-            self.turbulence()
-        )
-    }
-}
-
-/// Fly with the controls held, recording every step.
-fn run_recorded<A: Aircraft>(
-    sim: &mut acsim::Simulation<A>,
-    duration_s: f64,
-    dt_s: f64,
-) -> Result<acsim::Trajectory> {
-    let mut traj = acsim::Trajectory::new(sim.aircraft());
-    let mut err = None;
-    let u = *sim.controls();
-    sim.run(
-        duration_s,
-        dt_s,
-        |_, _| u,
-        |s| {
-            if err.is_none() {
-                if let Err(e) = traj.record(s) {
-                    err = Some(e);
-                }
-            }
-        },
-    )?;
-    if let Some(e) = err {
-        return Err(e.into());
-    }
-    Ok(traj)
-}
-
 /// Gravity at geodetic latitude `lat_deg` and height `alt_ft` (WGS-84, J2; see `acsim
 /// gravity`): `g_fps2` (mass attraction), `g_prime_fps2` (apparent, with the centripetal
 /// term), `geocentric_lat_deg`, `sea_level_radius_ft`.
@@ -669,7 +329,7 @@ pub fn gravity<'py>(py: Python<'py>, lat_deg: f64, alt_ft: f64) -> Result<Bound<
 #[pyclass(module = "acsim._core", name = "Trajectory", frozen)]
 #[derive(Debug, Clone)]
 pub struct PyTrajectory {
-    inner: acsim::Trajectory,
+    pub(crate) inner: acsim::Trajectory,
 }
 
 fn rows<'py>(py: Python<'py>, data: &[f64], width: usize) -> Bound<'py, PyArray2<f64>> {

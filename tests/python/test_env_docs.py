@@ -53,3 +53,42 @@ def test_package_readme_example_runs(tmp_path, monkeypatch):
         code = code.replace('traj.save_rrd("flight.rrd")', "pass")
     monkeypatch.chdir(tmp_path)
     exec(compile(code, "env/README.md", "exec"), {})
+
+
+_PENALTY = re.compile(r"^−([\d.]+) · min\(.+ / ([\d.]+) ?(°|ft/s|ft|rad|)?, 1\)$")
+
+
+@pytest.mark.parametrize("env_id", list(acsim.ENV_IDS))
+def test_reward_rows_carry_the_rust_values(env_id):
+    """Each reward row's weight and scale, read back from the docstring, are the Rust table's."""
+    import math
+
+    env = gym.make(env_id).unwrapped
+    section = type(env).__doc__.split("## Rewards")[1].split("## Starting State")[0]
+    cells = dict(re.findall(r"^\s*\|\s*(\w+)\s*\|\s*(.+?)\s*\|\s*$", section, re.M))
+    terms = _core.task_rewards(env._task_name)
+    assert [t["name"] for t in terms] == _core.task_layout(env._task_name)[1]
+    for t in terms:
+        cell = cells[t["name"]]
+        if t["kind"] == "penalty":
+            m = _PENALTY.match(cell)
+            assert m, (t["name"], cell)
+            scale = math.radians(float(m[2])) if m[3] == "°" else float(m[2])
+            assert math.isclose(float(m[1]), t["weight"]), (t["name"], cell)
+            assert math.isclose(scale, t["scale"], rel_tol=1e-12), (t["name"], cell)
+        else:
+            assert cell.startswith(f"+{t['weight']:g}"), (t["name"], cell)
+
+
+def test_env_defaults_are_the_rust_ones():
+    import inspect
+
+    from acsim.envs import F16AltitudeHoldEnv, F16AltitudeHoldVectorEnv
+
+    d = _core.ENV_DEFAULTS
+    for cls in (F16AltitudeHoldEnv, F16AltitudeHoldVectorEnv):
+        params = inspect.signature(cls.__init__).parameters
+        assert {k: params[k].default for k in d} == d
+    doc = F16AltitudeHoldEnv.__doc__
+    for k, v in d.items():
+        assert f"{k}={v!r}" in doc

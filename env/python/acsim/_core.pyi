@@ -22,10 +22,12 @@ OBS_CLIP: float
 TERMINATION_REASONS: list[str]
 HAS_RERUN: bool
 INFO_OFFSETS: dict[str, int]
+ENV_DEFAULTS: dict[str, Any]
 __version__: str
 __all__ = [
     "Autopilot",
     "CONTROL_NAMES",
+    "ENV_DEFAULTS",
     "F16",
     "HAS_RERUN",
     "INFO_OFFSETS",
@@ -45,9 +47,11 @@ __all__ = [
     "__version__",
     "gravity",
     "task_layout",
+    "task_rewards",
 ]
 
 def task_layout(task: str) -> tuple[list[str], list[str], list[str]]: ...
+def task_rewards(task: str) -> list[dict[str, Any]]: ...
 def gravity(lat_deg: float, alt_ft: float) -> dict[str, float]: ...
 @final
 class F16:
@@ -193,19 +197,20 @@ class Autopilot:
     @property
     def gains(self) -> dict[str, float]: ...
 
+# Task and TaskBatch take the env settings with the defaults of ENV_DEFAULTS (declared in Rust).
 @final
 class Task:
     def __new__(
         cls,
         task: str,
         *,
-        agent_hz: float = 10.0,
-        sim_hz: float = 100.0,
-        xcg: float = 0.3,
-        trim_vt_fps: float = 500.0,
-        trim_alt_ft: float = 10000.0,
-        reset_noise_scale: float = 1.0,
-        actuators: bool = True,
+        agent_hz: float = ...,
+        sim_hz: float = ...,
+        xcg: float = ...,
+        trim_vt_fps: float = ...,
+        trim_alt_ft: float = ...,
+        reset_noise_scale: float = ...,
+        actuators: bool = ...,
     ) -> Task: ...
     def reset(self, rand: _F64, options: Optional[dict[str, Any]] = None) -> tuple[_F32, dict[str, Any]]: ...
     def step(self, action: _F32) -> tuple[_F32, float, bool, dict[str, Any]]: ...
@@ -234,13 +239,13 @@ class TaskBatch:
         *,
         max_episode_steps: Optional[int] = None,
         num_threads: int = 1,
-        agent_hz: float = 10.0,
-        sim_hz: float = 100.0,
-        xcg: float = 0.3,
-        trim_vt_fps: float = 500.0,
-        trim_alt_ft: float = 10000.0,
-        reset_noise_scale: float = 1.0,
-        actuators: bool = True,
+        agent_hz: float = ...,
+        sim_hz: float = ...,
+        xcg: float = ...,
+        trim_vt_fps: float = ...,
+        trim_alt_ft: float = ...,
+        reset_noise_scale: float = ...,
+        actuators: bool = ...,
     ) -> TaskBatch: ...
     def reset(
         self,

@@ -6,7 +6,9 @@ use core::f64::consts::FRAC_PI_4;
 use acsim::rigid_body::idx;
 
 use crate::config::{Reason, MAX_TERMS, N_STATES};
-use crate::tasks::contract::{obs_names, wrap_pi, Goal, RewardTerm, Sampler, StepInfo, TaskDef};
+use crate::tasks::contract::{
+    obs_names, wrap_pi, Goal, Layout, RewardTerm, Sampler, StepInfo, TaskDef,
+};
 
 /// The altitude-hold task.
 #[derive(Debug)]
@@ -21,18 +23,20 @@ pub const REWARDS: [RewardTerm; 5] = [
     RewardTerm::smoothness(0.1),
 ];
 
+const TARGETS: &[&str] = &["alt_ft", "vt_fps"];
+
+/// Observation entries, reward table and targets.
+const LAYOUT: Layout = Layout {
+    name: "altitude_hold",
+    obs_names: obs_names!("alt_error"),
+    rewards: &REWARDS,
+    target_names: TARGETS,
+    settable_targets: TARGETS.len(),
+};
+
 impl TaskDef for AltitudeHold {
-    fn name(&self) -> &'static str {
-        "altitude_hold"
-    }
-    fn obs_names(&self) -> &'static [&'static str] {
-        obs_names!("alt_error")
-    }
-    fn rewards(&self) -> &'static [RewardTerm] {
-        &REWARDS
-    }
-    fn target_names(&self) -> &'static [&'static str] {
-        &["alt_ft", "vt_fps"]
+    fn layout(&self) -> &'static Layout {
+        &LAYOUT
     }
     fn sample(&self, x: &[f64; N_STATES], trim: &[f64; N_STATES], s: &Sampler, goal: &mut Goal) {
         // Relative to the start, so the error (≤ 1000 ft) never saturates the reward.
@@ -42,19 +46,17 @@ impl TaskDef for AltitudeHold {
     fn vt_ref(&self, goal: &Goal, _trim_vt_fps: f64) -> f64 {
         goal.target[1]
     }
-    fn score(
+    fn errors(
         &self,
         st: &StepInfo,
         reason: Reason,
         goal: &mut Goal,
-        t: &mut [f64; MAX_TERMS],
+        e: &mut [f64; MAX_TERMS],
     ) -> Reason {
-        let x = st.x;
-        t[0] = REWARDS[0].weight;
-        t[1] = REWARDS[1].penalize(x[idx::ALT] - goal.target[0]);
-        t[2] = REWARDS[2].penalize(st.vt_err_fps);
-        t[3] = REWARDS[3].penalize(wrap_pi(x[idx::PHI]));
-        t[4] = REWARDS[4].penalize(st.dact);
+        e[1] = st.x[idx::ALT] - goal.target[0];
+        e[2] = st.vt_err_fps;
+        e[3] = wrap_pi(st.x[idx::PHI]);
+        e[4] = st.dact;
         reason
     }
     fn write_obs(&self, x: &[f64; N_STATES], goal: &Goal, v: &mut [f64]) {

@@ -7,7 +7,8 @@ use acsim::rigid_body::idx;
 
 use crate::config::{Reason, TaskError, MAX_TERMS, N_STATES};
 use crate::tasks::contract::{
-    all_finite, obs_names, wrap_pi, Goal, RewardTerm, Sampler, StepInfo, TaskDef, N_COMMANDS,
+    all_finite, obs_names, wrap_pi, Goal, Layout, RewardTerm, Sampler, StepInfo, TaskDef,
+    N_COMMANDS,
 };
 
 /// Duration of one attitude command, s.
@@ -26,18 +27,20 @@ pub const REWARDS: [RewardTerm; 5] = [
     RewardTerm::smoothness(0.1),
 ];
 
+const TARGETS: &[&str] = &["phi_rad", "theta_rad"];
+
+/// Observation entries, reward table and targets.
+const LAYOUT: Layout = Layout {
+    name: "attitude_tracking",
+    obs_names: obs_names!("roll_error", "pitch_error", "roll_command", "pitch_command"),
+    rewards: &REWARDS,
+    target_names: TARGETS,
+    settable_targets: TARGETS.len(),
+};
+
 impl TaskDef for AttitudeTracking {
-    fn name(&self) -> &'static str {
-        "attitude_tracking"
-    }
-    fn obs_names(&self) -> &'static [&'static str] {
-        obs_names!("roll_error", "pitch_error", "roll_command", "pitch_command")
-    }
-    fn rewards(&self) -> &'static [RewardTerm] {
-        &REWARDS
-    }
-    fn target_names(&self) -> &'static [&'static str] {
-        &["phi_rad", "theta_rad"]
+    fn layout(&self) -> &'static Layout {
+        &LAYOUT
     }
     fn sample(&self, _x: &[f64; N_STATES], trim: &[f64; N_STATES], s: &Sampler, goal: &mut Goal) {
         let deg = PI / 180.0;
@@ -63,19 +66,17 @@ impl TaskDef for AttitudeTracking {
         goal.target[0] = c[0];
         goal.target[1] = c[1];
     }
-    fn score(
+    fn errors(
         &self,
         st: &StepInfo,
         reason: Reason,
         goal: &mut Goal,
-        t: &mut [f64; MAX_TERMS],
+        e: &mut [f64; MAX_TERMS],
     ) -> Reason {
-        let x = st.x;
-        t[0] = REWARDS[0].weight;
-        t[1] = REWARDS[1].penalize(wrap_pi(x[idx::PHI] - goal.target[0]));
-        t[2] = REWARDS[2].penalize(x[idx::THETA] - goal.target[1]);
-        t[3] = REWARDS[3].penalize(x[idx::BETA]);
-        t[4] = REWARDS[4].penalize(st.dact);
+        e[1] = wrap_pi(st.x[idx::PHI] - goal.target[0]);
+        e[2] = st.x[idx::THETA] - goal.target[1];
+        e[3] = st.x[idx::BETA];
+        e[4] = st.dact;
         reason
     }
     fn write_obs(&self, x: &[f64; N_STATES], goal: &Goal, v: &mut [f64]) {

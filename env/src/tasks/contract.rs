@@ -122,11 +122,32 @@ impl RewardTerm {
         RewardTerm::penalty("smoothness", weight, "mean |a − a_prev|", 0.25, "")
     }
 
-    /// The value of a penalty term at `error`: `−weight · min(|error| / scale, 1)`.
+    /// The term's value at `error` (ignored by [`RewardKind::Alive`]; 1 or 0 for a
+    /// [`RewardKind::Bonus`]).
     #[inline]
-    pub fn penalize(&self, error: f64) -> f64 {
-        -self.weight * (error.abs() / self.scale).min(1.0)
+    pub fn value(&self, error: f64) -> f64 {
+        match self.kind {
+            RewardKind::Alive => self.weight,
+            RewardKind::Penalty => -self.weight * (error.abs() / self.scale).min(1.0),
+            RewardKind::Progress => self.weight * error.clamp(-1.0, 1.0),
+            RewardKind::Bonus => self.weight * error,
+        }
     }
+}
+
+/// A task's declared layout: observation entries, reward table and targets.
+#[derive(Debug, Clone, Copy)]
+pub struct Layout {
+    /// The task's name (`altitude_hold`, ...).
+    pub name: &'static str,
+    /// Observation entries, index by index ([`COMMON_OBS`] first).
+    pub obs_names: &'static [&'static str],
+    /// The reward table; the reward is the sum of its terms.
+    pub rewards: &'static [RewardTerm],
+    /// The task's current targets (`info["target"]`), with units.
+    pub target_names: &'static [&'static str],
+    /// How many targets `reset(options={"target": ...})` may set (the first ones).
+    pub settable_targets: usize,
 }
 
 /// The task's bookkeeping of one episode: targets, and the command or waypoint sequence.
@@ -180,7 +201,7 @@ impl Sampler<'_> {
     }
 }
 
-/// What the engine knows of a step when it asks the task for its reward.
+/// What the engine knows of a step when it asks the task for its reward errors.
 #[derive(Debug, Clone, Copy)]
 pub struct StepInfo<'a> {
     /// State after the step (13, core units).
@@ -198,17 +219,27 @@ pub struct StepInfo<'a> {
 /// One flight task: its layout, reset sampling, targets, reward and task observations. The
 /// engine ([`crate::episode`]) does everything else, the same for every task.
 pub trait TaskDef: Sync + Send + core::fmt::Debug {
-    /// The task's name (`altitude_hold`, ...).
-    fn name(&self) -> &'static str;
-    /// Observation entries, index by index ([`COMMON_OBS`] first).
-    fn obs_names(&self) -> &'static [&'static str];
-    /// The reward table; the reward is the sum of its terms.
-    fn rewards(&self) -> &'static [RewardTerm];
-    /// The task's current targets (`info["target"]`), with units.
-    fn target_names(&self) -> &'static [&'static str];
-    /// How many targets `reset(options={"target": ...})` may set (the first ones).
+    /// The task's declared layout.
+    fn layout(&self) -> &'static Layout;
+    /// The task's name.
+    fn name(&self) -> &'static str {
+        self.layout().name
+    }
+    /// Observation entries.
+    fn obs_names(&self) -> &'static [&'static str] {
+        self.layout().obs_names
+    }
+    /// The reward table.
+    fn rewards(&self) -> &'static [RewardTerm] {
+        self.layout().rewards
+    }
+    /// The targets.
+    fn target_names(&self) -> &'static [&'static str] {
+        self.layout().target_names
+    }
+    /// How many targets `reset(options={"target": ...})` may set.
     fn settable_targets(&self) -> usize {
-        self.target_names().len()
+        self.layout().settable_targets
     }
     /// Draw the goal of a new episode starting at `x` (entries 10.. of the sampler's
     /// uniforms are the task's).
@@ -235,14 +266,15 @@ pub trait TaskDef: Sync + Send + core::fmt::Debug {
     fn vt_ref(&self, _goal: &Goal, trim_vt_fps: f64) -> f64 {
         trim_vt_fps
     }
-    /// The reward terms of a step (`terms`, in [`TaskDef::rewards`] order); returns the
-    /// termination reason, `reason` unless the task ends the episode itself.
-    fn score(
+    /// The errors of a step's reward terms (`errors`, in [`TaskDef::rewards`] order; the
+    /// engine applies the table's weights and scales); returns the termination reason,
+    /// `reason` unless the task ends the episode itself.
+    fn errors(
         &self,
         step: &StepInfo,
         reason: Reason,
         goal: &mut Goal,
-        terms: &mut [f64; MAX_TERMS],
+        errors: &mut [f64; MAX_TERMS],
     ) -> Reason;
     /// Write the task's observation entries (after [`COMMON_OBS`]), unclipped.
     fn write_obs(&self, x: &[f64; N_STATES], goal: &Goal, v: &mut [f64]);

@@ -7,8 +7,8 @@ use acsim::rigid_body::idx;
 
 use crate::config::{Reason, TaskError, MAX_TERMS, N_STATES};
 use crate::tasks::contract::{
-    all_finite, obs_names, wrap_pi, Goal, RewardKind, RewardTerm, Sampler, StepInfo, TaskDef,
-    N_WAYPOINTS,
+    all_finite, obs_names, wrap_pi, Goal, Layout, RewardKind, RewardTerm, Sampler, StepInfo,
+    TaskDef, N_WAYPOINTS,
 };
 
 /// Horizontal distance at which a waypoint counts as reached, ft.
@@ -51,28 +51,27 @@ fn geometry(x: &[f64; N_STATES], goal: &Goal) -> (f64, f64) {
     (dn.hypot(de), wrap_pi(x[idx::PSI] - de.atan2(dn)))
 }
 
+const TARGETS: &[&str] = &["north_ft", "east_ft", "alt_ft", "index"];
+
+/// Observation entries, reward table and targets.
+const LAYOUT: Layout = Layout {
+    name: "waypoints",
+    obs_names: obs_names!(
+        "alt_error",
+        "sin_bearing_error",
+        "cos_bearing_error",
+        "distance",
+        "waypoints_left"
+    ),
+    rewards: &REWARDS,
+    target_names: TARGETS,
+    // The targets follow the waypoints: set those instead.
+    settable_targets: 0,
+};
+
 impl TaskDef for Waypoints {
-    fn name(&self) -> &'static str {
-        "waypoints"
-    }
-    fn obs_names(&self) -> &'static [&'static str] {
-        obs_names!(
-            "alt_error",
-            "sin_bearing_error",
-            "cos_bearing_error",
-            "distance",
-            "waypoints_left"
-        )
-    }
-    fn rewards(&self) -> &'static [RewardTerm] {
-        &REWARDS
-    }
-    fn target_names(&self) -> &'static [&'static str] {
-        &["north_ft", "east_ft", "alt_ft", "index"]
-    }
-    /// The targets follow the waypoints: set those instead.
-    fn settable_targets(&self) -> usize {
-        0
+    fn layout(&self) -> &'static Layout {
+        &LAYOUT
     }
     fn sample(&self, x: &[f64; N_STATES], _trim: &[f64; N_STATES], s: &Sampler, goal: &mut Goal) {
         let deg = PI / 180.0;
@@ -105,22 +104,19 @@ impl TaskDef for Waypoints {
     fn track(&self, x: &[f64; N_STATES], goal: &mut Goal) {
         goal.prev_dist_ft = geometry(x, goal).0;
     }
-    fn score(
+    fn errors(
         &self,
         st: &StepInfo,
         reason: Reason,
         goal: &mut Goal,
-        t: &mut [f64; MAX_TERMS],
+        e: &mut [f64; MAX_TERMS],
     ) -> Reason {
-        let x = st.x;
-        let (dist, _) = geometry(x, goal);
-        let per_step = st.trim_vt_fps * st.dt_s;
-        t[0] = REWARDS[0].weight;
-        t[1] = REWARDS[1].weight * ((goal.prev_dist_ft - dist) / per_step).clamp(-1.0, 1.0);
-        t[2] = REWARDS[2].penalize(x[idx::ALT] - goal.target[2]);
-        t[3] = REWARDS[3].penalize(st.dact);
+        let (dist, _) = geometry(st.x, goal);
+        e[1] = (goal.prev_dist_ft - dist) / (st.trim_vt_fps * st.dt_s);
+        e[2] = st.x[idx::ALT] - goal.target[2];
+        e[3] = st.dact;
         if reason == Reason::Running && dist < WAYPOINT_RADIUS_FT {
-            t[4] = REWARDS[4].weight;
+            e[4] = 1.0;
             goal.wp_index += 1;
             if goal.wp_index >= goal.n_waypoints {
                 return Reason::Success;

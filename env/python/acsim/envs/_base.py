@@ -29,6 +29,9 @@ __all__ = ["F16Env", "F16VectorEnv", "RENDER_MODES"]
 #: Render modes of the single envs ("rerun" only in wheels built with the recorder).
 RENDER_MODES = ["rgb_array", "rerun"] if _core.HAS_RERUN else ["rgb_array"]
 
+# The env constructors' defaults, declared once in Rust (acsim._core.ENV_DEFAULTS).
+_D = _core.ENV_DEFAULTS
+
 # Blocks of the Rust info rows (acsim._core.INFO_OFFSETS).
 _OFF = _core.INFO_OFFSETS
 _STATE_SLICE = slice(_OFF["state"], _OFF["controls"])
@@ -36,6 +39,13 @@ _CONTROL_SLICE = slice(_OFF["controls"], _OFF["surfaces"])
 _SURFACE_SLICE = slice(_OFF["surfaces"], _OFF["outputs"])
 _OUTPUT_SLICE = slice(_OFF["outputs"], _OFF["target"])
 _TARGET = _OFF["target"]
+
+
+def _settings(args: dict[str, Any]) -> dict[str, Any]:
+    """The task settings (the names of ``_core.ENV_DEFAULTS``) from a constructor's arguments."""
+    out = {k: args[k] for k in _D}
+    out["actuators"] = bool(out["actuators"])
+    return out
 
 
 def _as_action(action: Any, shape: tuple[int, ...], what: str) -> np.ndarray:
@@ -62,29 +72,20 @@ class F16Env(gym.Env[np.ndarray, np.ndarray]):
         self,
         render_mode: Optional[str] = None,
         *,
-        agent_hz: float = 10.0,
-        sim_hz: float = 100.0,
-        xcg: float = 0.3,
-        trim_vt_fps: float = 500.0,
-        trim_alt_ft: float = 10_000.0,
-        reset_noise_scale: float = 1.0,
-        actuators: bool = True,
+        agent_hz: float = _D["agent_hz"],
+        sim_hz: float = _D["sim_hz"],
+        xcg: float = _D["xcg"],
+        trim_vt_fps: float = _D["trim_vt_fps"],
+        trim_alt_ft: float = _D["trim_alt_ft"],
+        reset_noise_scale: float = _D["reset_noise_scale"],
+        actuators: bool = _D["actuators"],
         randomize: Optional[RandomizeSpec] = None,
         rrd_path: Optional[str] = None,
     ) -> None:
         if render_mode is not None and render_mode not in RENDER_MODES:
             raise ValueError(f"render_mode must be None or one of {RENDER_MODES}, got {render_mode!r}")
         self.render_mode = render_mode
-        self._task = _core.Task(
-            self._task_name,
-            agent_hz=agent_hz,
-            sim_hz=sim_hz,
-            xcg=xcg,
-            trim_vt_fps=trim_vt_fps,
-            trim_alt_ft=trim_alt_ft,
-            reset_noise_scale=reset_noise_scale,
-            actuators=bool(actuators),
-        )
+        self._task = _core.Task(self._task_name, **_settings(locals()))
         self.obs_names, self.reward_terms, self.target_names = _core.task_layout(self._task_name)
         self._randomize = None if randomize is None else Randomizer(randomize, self.target_names)
         self.metadata = {**type(self).metadata, "render_fps": float(agent_hz)}
@@ -191,13 +192,13 @@ class F16VectorEnv(VectorEnv[np.ndarray, np.ndarray, np.ndarray]):
         render_mode: Optional[str] = None,
         autoreset_mode: Union[AutoresetMode, str] = AutoresetMode.NEXT_STEP,
         num_threads: Optional[int] = None,
-        agent_hz: float = 10.0,
-        sim_hz: float = 100.0,
-        xcg: float = 0.3,
-        trim_vt_fps: float = 500.0,
-        trim_alt_ft: float = 10_000.0,
-        reset_noise_scale: float = 1.0,
-        actuators: bool = True,
+        agent_hz: float = _D["agent_hz"],
+        sim_hz: float = _D["sim_hz"],
+        xcg: float = _D["xcg"],
+        trim_vt_fps: float = _D["trim_vt_fps"],
+        trim_alt_ft: float = _D["trim_alt_ft"],
+        reset_noise_scale: float = _D["reset_noise_scale"],
+        actuators: bool = _D["actuators"],
         randomize: Optional[RandomizeSpec] = None,
     ) -> None:
         if render_mode is not None and render_mode not in self.metadata["render_modes"]:
@@ -232,13 +233,7 @@ class F16VectorEnv(VectorEnv[np.ndarray, np.ndarray, np.ndarray]):
             self._rand,
             max_episode_steps=self.max_episode_steps,
             num_threads=self.num_threads,
-            agent_hz=agent_hz,
-            sim_hz=sim_hz,
-            xcg=xcg,
-            trim_vt_fps=trim_vt_fps,
-            trim_alt_ft=trim_alt_ft,
-            reset_noise_scale=reset_noise_scale,
-            actuators=bool(actuators),
+            **_settings(locals()),
         )
         self._obs_len = len(self.obs_names)
         self._info_len = _TARGET + len(self.target_names) + len(self.reward_terms) + 1

@@ -1,8 +1,21 @@
-"""The parts of the env docstrings shared by all tasks (actions, common observations).
+"""The env docstrings, assembled from the parts shared by all tasks and rendered from the
+Rust declarations: the reward tables (``acsim._core.task_rewards``), the observation length
+and the env defaults (``acsim._core.ENV_DEFAULTS``).
 
-Each task module writes its own docstring from these pieces, so the tables are declared once;
-``tests/python/test_env_docs.py`` checks them against the Rust observation layout.
+Each task module passes only its own prose and observation rows to :func:`env_doc`;
+``tests/python/test_env_docs.py`` checks the tables against the Rust layout and values.
 """
+
+from __future__ import annotations
+
+import math
+from typing import Any
+
+from acsim import _core
+
+#: The env constructors' defaults (agent and simulation rates, c.g., trim, reset noise,
+#: actuators), declared once in Rust.
+DEFAULTS: dict[str, Any] = dict(_core.ENV_DEFAULTS)
 
 ACTION_SPACE = """
     ## Action Space
@@ -68,27 +81,27 @@ EPISODE_END = """
     3. leaves the equations' domain (e.g. |θ| → 90°) (3);{success}
 
     *Truncation* (``truncated=True``) only at the time limit: ``max_episode_steps`` agent steps
-    ({steps} by default = {seconds:g} s at 10 Hz), applied by ``gymnasium.make``'s ``TimeLimit``
+    ({steps} by default = {seconds:g} s at {agent_hz:g} Hz), applied by ``gymnasium.make``'s ``TimeLimit``
     and by the vector env itself.
 """
 
 ARGUMENTS = """
     ## Arguments
 
-    ``gymnasium.make("{id}", render_mode=None, agent_hz=10.0, sim_hz=100.0, xcg=0.3,
-    trim_vt_fps=500.0, trim_alt_ft=10000.0, reset_noise_scale=1.0, actuators=True,
+    ``gymnasium.make("{id}", render_mode=None, agent_hz={agent_hz!r}, sim_hz={sim_hz!r}, xcg={xcg!r},
+    trim_vt_fps={trim_vt_fps!r}, trim_alt_ft={trim_alt_ft!r}, reset_noise_scale={reset_noise_scale!r}, actuators={actuators!r},
     randomize=None, rrd_path=None)``
 
     | Parameter           | Default  | Description                                                  |
     |---------------------|----------|--------------------------------------------------------------|
     | render_mode         | None     | ``"rgb_array"`` (attitude indicator + ground track, 200×400) or ``"rerun"`` (each episode recorded to an ``.rrd`` file) |
-    | agent_hz            | 10.0     | agent (action) rate, Hz                                      |
-    | sim_hz              | 100.0    | internal RK4 rate, Hz (sub-steps = sim_hz / agent_hz)         |
-    | xcg                 | 0.3      | c.g. position, fraction of c̄ (0.35 is the book's reference; it is slightly unstable open loop) |
-    | trim_vt_fps         | 500.0    | airspeed of the trimmed starting condition, ft/s             |
-    | trim_alt_ft         | 10000.0  | altitude of the trimmed starting condition, ft               |
-    | reset_noise_scale   | 1.0      | scale of all reset perturbations (0: start exactly at trim, fixed targets) |
-    | actuators           | True     | fly the book's surface servos (lag 1/20.2 s, rate and position limits); ``False``: the surfaces follow the actions instantly |
+    | agent_hz            | {agent_hz!r:<8} | agent (action) rate, Hz                                      |
+    | sim_hz              | {sim_hz!r:<8} | internal RK4 rate, Hz (sub-steps = sim_hz / agent_hz)         |
+    | xcg                 | {xcg!r:<8} | c.g. position, fraction of c̄ (0.35 is the book's reference; it is slightly unstable open loop) |
+    | trim_vt_fps         | {trim_vt_fps!r:<8} | airspeed of the trimmed starting condition, ft/s             |
+    | trim_alt_ft         | {trim_alt_ft!r:<8} | altitude of the trimmed starting condition, ft               |
+    | reset_noise_scale   | {reset_noise_scale!r:<8} | scale of all reset perturbations (0: start exactly at trim, fixed targets) |
+    | actuators           | {actuators!r:<8} | fly the book's surface servos (lag 1/20.2 s, rate and position limits); ``False``: the surfaces follow the actions instantly |
     | randomize           | None     | domain randomization: a dict of distributions shaped like the reset options (``{{"wind_ned_fps": [(-30, 30), (-30, 30), 0.0], "turbulence": ["none", "light"], "state": {{"vt_fps": (450, 550)}}}}``) or a callable ``f(np_random) -> options``, drawn at every reset (autoresets included) from ``np_random``; see ``acsim.envs.randomize`` |
     | rrd_path            | None     | ``"rerun"`` mode: file name template with ``{{episode}}`` (default ``acsim_recordings/<Env>-<pid>-<id>-{{episode:04d}}.rrd``) |
 
@@ -120,3 +133,75 @@ VERSION = """
       randomization options, ``info["surfaces"]`` and the 6th output (``an_pilot_g``) added
       before the first release.
 """
+
+
+def _scale(scale: float, unit: str) -> str:
+    """A penalty's saturation point as written in the docs (whole degrees as °)."""
+    if unit == "rad":
+        deg = math.degrees(scale)
+        if abs(deg - round(deg)) < 1e-9:
+            return f"{round(deg)}°"
+    return f"{scale:g} {unit}".strip()
+
+
+def reward_value(term: dict[str, Any]) -> str:
+    """The ``Value`` cell of a reward row, from its entry of ``acsim._core.task_rewards``."""
+    w, error, kind = term["weight"], term["error"].replace("|", "\\|"), term["kind"]
+    if kind == "alive":
+        return f"+{w:g}"
+    if kind == "penalty":
+        return f"−{w:g} · min({error} / {_scale(term['scale'], term['unit'])}, 1)"
+    if kind == "progress":
+        return f"+{w:g} · clip({error}, −1, 1)"
+    return f"+{w:g} when {error}"
+
+
+def rewards(task: str, note: str) -> str:
+    """The ``## Rewards`` section of ``task``, rendered from its Rust reward table."""
+    terms = _core.task_rewards(task)
+    rows = "".join(f"    | {t['name']:<10} | {reward_value(t):<57} |\n" for t in terms)
+    return (
+        "\n    ## Rewards\n\n"
+        f"    ``reward = {' + '.join(t['name'] for t in terms)}``{note}:\n\n"
+        f"    | {'Term':<10} | {'Value':<57} |\n"
+        f"    |{'-' * 12}|{'-' * 59}|\n{rows}"
+    )
+
+
+def env_doc(
+    env_id: str,
+    task: str,
+    *,
+    summary: str,
+    description: str,
+    obs_note: str,
+    obs_rows: str,
+    reward_note: str,
+    start: str,
+    max_steps: int,
+    success: str = "",
+    extra_args: str = ".",
+) -> str:
+    """The docstring of a task's single env: Gymnasium's sections, in order."""
+    n_obs, clip = len(_core.task_layout(task)[0]), _core.OBS_CLIP
+    hz = DEFAULTS["agent_hz"]
+    end = EPISODE_END.format(success=success, steps=max_steps, seconds=max_steps / hz, agent_hz=hz)
+    return (
+        f"``{env_id}``: {summary}\n\n    ## Description\n{description}{ACTION_SPACE}"
+        f"\n    ## Observation Space\n\n    ``Box(-{clip:g}, {clip:g}, ({n_obs},), float32)``: "
+        f"normalized, clipped to ±{clip:g}.{obs_note}\n{COMMON_OBS}\n{obs_rows}\n{rewards(task, reward_note)}"
+        f"\n    ## Starting State\n{start}{INFO}{end}"
+        f"{ARGUMENTS.format(id=env_id, extra=extra_args, **DEFAULTS)}"
+        f"{VECTOR.format(id=env_id, vec=_class(task) + 'VectorEnv')}{VERSION}"
+    )
+
+
+def _class(task: str) -> str:
+    """The class-name stem of a task's envs: ``altitude_hold`` -> ``F16AltitudeHold``."""
+    return "F16" + "".join(w.capitalize() for w in task.split("_"))
+
+
+def vector_doc(env_id: str, task: str) -> str:
+    """The docstring of a task's native vector env."""
+    name = _class(task)
+    return f"Native vector env of :class:`{name}Env`.\n" + VECTOR.format(id=env_id, vec=name + "VectorEnv")
