@@ -469,6 +469,7 @@ impl Task {
         let def = self.def;
         let trim_vt_fps = self.trim_state[idx::VT];
         let info = StepInfo {
+            reason,
             x: &x,
             dact,
             vt_err_fps: x[idx::VT] - def.vt_ref(&ep.goal, trim_vt_fps),
@@ -476,7 +477,7 @@ impl Task {
             dt_s: self.dt_s,
         };
         let mut e = [0.0; MAX_TERMS];
-        reason = def.errors(&info, reason, &mut ep.goal, &mut e);
+        reason = def.errors(&info, &mut ep.goal, &mut e);
         let mut t = [0.0; MAX_TERMS];
         for ((t, term), e) in t.iter_mut().zip(def.rewards()).zip(e) {
             *t = term.value(e);

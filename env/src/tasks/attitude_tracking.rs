@@ -66,18 +66,12 @@ impl TaskDef for AttitudeTracking {
         goal.target[0] = c[0];
         goal.target[1] = c[1];
     }
-    fn errors(
-        &self,
-        st: &StepInfo,
-        reason: Reason,
-        goal: &mut Goal,
-        e: &mut [f64; MAX_TERMS],
-    ) -> Reason {
+    fn errors(&self, st: &StepInfo, goal: &mut Goal, e: &mut [f64; MAX_TERMS]) -> Reason {
         e[1] = wrap_pi(st.x[idx::PHI] - goal.target[0]);
         e[2] = st.x[idx::THETA] - goal.target[1];
         e[3] = st.x[idx::BETA];
         e[4] = st.dact;
-        reason
+        st.reason
     }
     fn write_obs(&self, x: &[f64; N_STATES], goal: &Goal, v: &mut [f64]) {
         v[0] = wrap_pi(x[idx::PHI] - goal.target[0]);

@@ -204,6 +204,9 @@ impl Sampler<'_> {
 /// What the engine knows of a step when it asks the task for its reward errors.
 #[derive(Debug, Clone, Copy)]
 pub struct StepInfo<'a> {
+    /// Why the step ended the episode, as far as the engine knows ([`Reason::Running`]: it
+    /// did not).
+    pub reason: Reason,
     /// State after the step (13, core units).
     pub x: &'a [f64; N_STATES],
     /// Mean absolute change of the (clipped) actions.
@@ -268,14 +271,8 @@ pub trait TaskDef: Sync + Send + core::fmt::Debug {
     }
     /// The errors of a step's reward terms (`errors`, in [`TaskDef::rewards`] order; the
     /// engine applies the table's weights and scales); returns the termination reason,
-    /// `reason` unless the task ends the episode itself.
-    fn errors(
-        &self,
-        step: &StepInfo,
-        reason: Reason,
-        goal: &mut Goal,
-        errors: &mut [f64; MAX_TERMS],
-    ) -> Reason;
+    /// `step.reason` unless the task ends the episode itself.
+    fn errors(&self, step: &StepInfo, goal: &mut Goal, errors: &mut [f64; MAX_TERMS]) -> Reason;
     /// Write the task's observation entries (after [`COMMON_OBS`]), unclipped.
     fn write_obs(&self, x: &[f64; N_STATES], goal: &Goal, v: &mut [f64]);
 }

@@ -46,18 +46,12 @@ impl TaskDef for HeadingHold {
     fn vt_ref(&self, goal: &Goal, _trim_vt_fps: f64) -> f64 {
         goal.target[2]
     }
-    fn errors(
-        &self,
-        st: &StepInfo,
-        reason: Reason,
-        goal: &mut Goal,
-        e: &mut [f64; MAX_TERMS],
-    ) -> Reason {
+    fn errors(&self, st: &StepInfo, goal: &mut Goal, e: &mut [f64; MAX_TERMS]) -> Reason {
         e[1] = wrap_pi(st.x[idx::PSI] - goal.target[0]);
         e[2] = st.x[idx::ALT] - goal.target[1];
         e[3] = st.vt_err_fps;
         e[4] = st.dact;
-        reason
+        st.reason
     }
     fn write_obs(&self, x: &[f64; N_STATES], goal: &Goal, v: &mut [f64]) {
         v[0] = (x[idx::ALT] - goal.target[1]) / 1000.0;

@@ -104,25 +104,19 @@ impl TaskDef for Waypoints {
     fn track(&self, x: &[f64; N_STATES], goal: &mut Goal) {
         goal.prev_dist_ft = geometry(x, goal).0;
     }
-    fn errors(
-        &self,
-        st: &StepInfo,
-        reason: Reason,
-        goal: &mut Goal,
-        e: &mut [f64; MAX_TERMS],
-    ) -> Reason {
+    fn errors(&self, st: &StepInfo, goal: &mut Goal, e: &mut [f64; MAX_TERMS]) -> Reason {
         let (dist, _) = geometry(st.x, goal);
         e[1] = (goal.prev_dist_ft - dist) / (st.trim_vt_fps * st.dt_s);
         e[2] = st.x[idx::ALT] - goal.target[2];
         e[3] = st.dact;
-        if reason == Reason::Running && dist < WAYPOINT_RADIUS_FT {
+        if st.reason == Reason::Running && dist < WAYPOINT_RADIUS_FT {
             e[4] = 1.0;
             goal.wp_index += 1;
             if goal.wp_index >= goal.n_waypoints {
                 return Reason::Success;
             }
         }
-        reason
+        st.reason
     }
     fn write_obs(&self, x: &[f64; N_STATES], goal: &Goal, v: &mut [f64]) {
         let (dist, berr) = geometry(x, goal);
