@@ -1,4 +1,4 @@
-//! Bindings of the tasks ([`crate::tasks`]) for the Gymnasium envs: `Task` (one episode, used
+//! Bindings of the tasks ([`crate::tasks`], [`crate::episode`], [`crate::batch`]) for the Gymnasium envs: `Task` (one episode, used
 //! by the single env) and `TaskBatch` (many, used by the native vector env). Both run the same
 //! Rust task code; Python supplies the random numbers and the output arrays.
 
@@ -12,11 +12,16 @@ use pyo3::intern;
 use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyDictMethods, PyString};
 
+use crate::batch::{Batch, BatchOut};
+use crate::config::{
+    info_layout, Overrides, TaskConfig, TaskError, DEFAULT_ACTUATORS, DEFAULT_AGENT_HZ,
+    DEFAULT_RESET_NOISE_SCALE, DEFAULT_SIM_HZ, DEFAULT_TRIM_ALT_FT, DEFAULT_TRIM_VT_FPS,
+    DEFAULT_XCG, N_ACTIONS, N_RANDOM,
+};
+use crate::episode::{Episode, Task};
 use crate::errors::{value, Result};
 use crate::recorder::EpisodeRecorder;
-use crate::tasks::{
-    info_layout, Batch, BatchOut, Episode, Overrides, Task, TaskConfig, TaskError, TaskKind,
-};
+use crate::tasks::TaskKind;
 use acsim::turbulence::Severity;
 
 fn kind_of(name: &str) -> Result<TaskKind> {
@@ -208,9 +213,28 @@ pub fn task_layout(
     let k = kind_of(task)?;
     Ok((
         k.obs_names().to_vec(),
-        k.reward_terms().to_vec(),
+        k.rewards().iter().map(|t| t.name).collect(),
         k.target_names().to_vec(),
     ))
+}
+
+/// The reward table of a task, in `info` order: one dict per term with `name`, `kind`
+/// (`alive`, `penalty`, `progress`, `bonus`), `weight`, `scale` (NaN without a fixed scale),
+/// `unit` and `error` (what it measures). The env docstrings render from it.
+#[pyfunction]
+pub fn task_rewards<'py>(py: Python<'py>, task: &str) -> Result<Vec<Bound<'py, PyDict>>> {
+    let rows = kind_of(task)?.rewards().iter().map(|t| -> PyResult<_> {
+        let d = PyDict::new(py);
+        d.set_item("name", t.name)?;
+        d.set_item("kind", t.kind.name())?;
+        d.set_item("weight", t.weight)?;
+        d.set_item("scale", t.scale)?;
+        d.set_item("unit", t.unit)?;
+        d.set_item("error", t.error)?;
+        Ok(d)
+    });
+    rows.collect::<PyResult<_>>()
+        .map_err(|e| crate::errors::Error::Value(e.to_string()))
 }
 
 /// One episode of a task (the single env's engine).
@@ -259,8 +283,9 @@ impl PyTask {
 #[pymethods]
 impl PyTask {
     #[new]
-    #[pyo3(signature = (task, *, agent_hz = 10.0, sim_hz = 100.0, xcg = 0.3,
-        trim_vt_fps = 500.0, trim_alt_ft = 10000.0, reset_noise_scale = 1.0, actuators = true))]
+    #[pyo3(signature = (task, *, agent_hz = DEFAULT_AGENT_HZ, sim_hz = DEFAULT_SIM_HZ,
+        xcg = DEFAULT_XCG, trim_vt_fps = DEFAULT_TRIM_VT_FPS, trim_alt_ft = DEFAULT_TRIM_ALT_FT,
+        reset_noise_scale = DEFAULT_RESET_NOISE_SCALE, actuators = DEFAULT_ACTUATORS))]
     #[allow(clippy::too_many_arguments)]
     fn new(
         py: Python<'_>,
@@ -285,9 +310,9 @@ impl PyTask {
         );
         let task = py.detach(|| Task::new(kind, c))?;
         let reward_keys = kind
-            .reward_terms()
+            .rewards()
             .iter()
-            .map(|t| PyString::intern(py, &format!("reward_{t}")).unbind())
+            .map(|t| PyString::intern(py, &format!("reward_{}", t.name)).unbind())
             .collect();
         Ok(PyTask {
             task,
@@ -423,8 +448,9 @@ fn shape2(what: &str, a: &[usize], rows: usize, cols: usize) -> Result<()> {
 impl PyTaskBatch {
     #[new]
     #[pyo3(signature = (task, rand, *, max_episode_steps = None, num_threads = 1,
-        agent_hz = 10.0, sim_hz = 100.0, xcg = 0.3, trim_vt_fps = 500.0,
-        trim_alt_ft = 10000.0, reset_noise_scale = 1.0, actuators = true))]
+        agent_hz = DEFAULT_AGENT_HZ, sim_hz = DEFAULT_SIM_HZ, xcg = DEFAULT_XCG,
+        trim_vt_fps = DEFAULT_TRIM_VT_FPS, trim_alt_ft = DEFAULT_TRIM_ALT_FT,
+        reset_noise_scale = DEFAULT_RESET_NOISE_SCALE, actuators = DEFAULT_ACTUATORS))]
     #[allow(clippy::too_many_arguments)]
     fn new(
         py: Python<'_>,
@@ -451,7 +477,7 @@ impl PyTaskBatch {
             actuators,
         );
         let n = rand.shape()[0];
-        shape2("rand", rand.shape(), n, crate::tasks::N_RANDOM)?;
+        shape2("rand", rand.shape(), n, N_RANDOM)?;
         let r = rand.as_slice()?;
         let batch = py.detach(|| -> Result<Batch> {
             let task = Task::new(kind, c)?;
@@ -483,7 +509,7 @@ impl PyTaskBatch {
             },
         };
         let n = self.batch.len();
-        shape2("rand", rand.shape(), n, crate::tasks::N_RANDOM)?;
+        shape2("rand", rand.shape(), n, N_RANDOM)?;
         shape2("obs", obs.shape(), n, kind.obs_len())?;
         shape2("info", info.shape(), n, kind.info_len())?;
         let m = match &mask {
@@ -520,8 +546,8 @@ impl PyTaskBatch {
             Some(o) if !o.is_none() => row_options(kind, o, n)?,
             _ => Vec::new(),
         };
-        shape2("actions", actions.shape(), n, crate::tasks::N_ACTIONS)?;
-        shape2("rand", rand.shape(), n, crate::tasks::N_RANDOM)?;
+        shape2("actions", actions.shape(), n, N_ACTIONS)?;
+        shape2("rand", rand.shape(), n, N_RANDOM)?;
         shape2("obs", obs.shape(), n, kind.obs_len())?;
         shape2("info", info.shape(), n, kind.info_len())?;
         let a = actions.as_slice()?;

@@ -3,16 +3,21 @@
 //!
 //! The bindings are thin: each function extracts its arguments, calls the core with the GIL
 //! released (`py.detach`) and converts the result; core errors become Python exceptions in one
-//! place ([`errors`]). The task logic of the Gymnasium envs — observation, reward,
-//! termination, reset sampling — is plain Rust in [`tasks`], shared by the single env and the
-//! native vector env.
+//! place ([`errors`]). The task logic of the Gymnasium envs is plain Rust, shared by the single
+//! env and the native vector env: one file per task in [`tasks`] (observation entries, reward
+//! table, targets, reset sampling), the episode engine in [`episode`], the threaded batch in
+//! [`batch`], their settings and errors in [`config`].
 #![warn(missing_docs)]
 
 pub mod autopilot;
+pub mod batch;
+pub mod config;
 pub mod envs;
+pub mod episode;
 pub mod errors;
 pub mod model;
 pub mod recorder;
+pub mod simulation;
 pub mod tasks;
 
 use acsim::f16_model::{CONTROL_INFO, OUTPUT_INFO, STATE_INFO};
@@ -28,12 +33,13 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<model::PyF16>()?;
     m.add_class::<model::PyTrimResult>()?;
     m.add_class::<model::PyLinearModel>()?;
-    m.add_class::<model::PySimulation>()?;
+    m.add_class::<simulation::PySimulation>()?;
     m.add_class::<model::PyTrajectory>()?;
     m.add_class::<autopilot::PyAutopilot>()?;
     m.add_class::<envs::PyTask>()?;
     m.add_class::<envs::PyTaskBatch>()?;
     m.add_function(wrap_pyfunction!(envs::task_layout, m)?)?;
+    m.add_function(wrap_pyfunction!(envs::task_rewards, m)?)?;
     m.add_function(wrap_pyfunction!(model::gravity, m)?)?;
     m.add("STATE_NAMES", names(&STATE_INFO))?;
     m.add("CONTROL_NAMES", names(&CONTROL_INFO))?;
@@ -42,13 +48,25 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
         "STATE_UNITS",
         STATE_INFO.iter().map(|v| v.unit).collect::<Vec<_>>(),
     )?;
-    m.add("N_RANDOM", tasks::N_RANDOM)?;
-    m.add("N_ACTIONS", tasks::N_ACTIONS)?;
-    m.add("OBS_CLIP", tasks::OBS_CLIP)?;
-    m.add("TERMINATION_REASONS", tasks::REASON_NAMES.to_vec())?;
+    m.add("N_RANDOM", config::N_RANDOM)?;
+    m.add("N_ACTIONS", config::N_ACTIONS)?;
+    m.add("OBS_CLIP", config::OBS_CLIP)?;
+    m.add("TERMINATION_REASONS", config::REASON_NAMES.to_vec())?;
     m.add("HAS_RERUN", recorder::AVAILABLE)?;
     {
-        use tasks::info_layout as l;
+        let c = config::TaskConfig::default();
+        let d = pyo3::types::PyDict::new(m.py());
+        d.set_item("agent_hz", c.agent_hz)?;
+        d.set_item("sim_hz", c.sim_hz)?;
+        d.set_item("xcg", c.xcg)?;
+        d.set_item("trim_vt_fps", c.trim_vt_fps)?;
+        d.set_item("trim_alt_ft", c.trim_alt_ft)?;
+        d.set_item("reset_noise_scale", c.reset_noise_scale)?;
+        d.set_item("actuators", c.actuators)?;
+        m.add("ENV_DEFAULTS", d)?;
+    }
+    {
+        use config::info_layout as l;
         let d = pyo3::types::PyDict::new(m.py());
         for (k, v) in [
             ("t_s", l::T_S),
