@@ -111,16 +111,6 @@ pub enum ModelError {
         /// Upper limit of the domain.
         max: f64,
     },
-    /// A vector has the wrong number of elements.
-    #[error("{what}: expected {expected} values, got {found}")]
-    Length {
-        /// What was being read (e.g. "state").
-        what: &'static str,
-        /// The required length.
-        expected: usize,
-        /// The given length.
-        found: usize,
-    },
 }
 
 /// A simulation step failed; the simulation's state is left as it was before the step.
@@ -128,12 +118,13 @@ pub enum ModelError {
 #[non_exhaustive]
 pub enum SimError {
     /// Turbulence could not be advanced or restored, or the model takes no gusts.
-    #[error("at t = {t_s} s: turbulence: {message}")]
+    #[error("at t = {t_s} s: turbulence: {source}")]
     Turbulence {
         /// Simulation time, s.
         t_s: f64,
         /// What went wrong.
-        message: String,
+        #[source]
+        source: TurbulenceCause,
     },
     /// The actuator list does not have one entry per control.
     #[error("actuators: expected one entry per control ({expected}), got {got}")]
@@ -182,5 +173,76 @@ pub enum SimError {
         t_s: f64,
         /// Why it ended.
         reason: String,
+    },
+}
+
+/// Why the turbulence of a simulation failed (the source of [`SimError::Turbulence`]).
+#[derive(Debug, Error, Clone, PartialEq)]
+#[non_exhaustive]
+pub enum TurbulenceCause {
+    /// The aircraft refused the gust (e.g. it takes none).
+    #[error("{0}")]
+    Gust(#[from] DataError),
+    /// The Dryden generator failed (bad input, corrupt saved state).
+    #[error("{0}")]
+    Generator(#[from] TurbulenceError),
+    /// A snapshot and the simulation disagree on whether there is turbulence.
+    #[error("{0}")]
+    Snapshot(&'static str),
+}
+
+/// A problem with turbulence inputs or a saved turbulence state.
+#[derive(Debug, Error, Clone, PartialEq)]
+#[non_exhaustive]
+pub enum TurbulenceError {
+    /// A severity name that is not one of `none`, `light`, `moderate`, `severe`.
+    #[error("turbulence: unknown severity `{name}` (expected none, light, moderate or severe)")]
+    UnknownSeverity {
+        /// The name that was given.
+        name: String,
+    },
+    /// An input (span, step, airspeed, altitude) is NaN, infinite or out of range.
+    #[error("turbulence: `{name}` = {value} is invalid: {problem}")]
+    InvalidInput {
+        /// The input's name, with its unit (`dt_s`, `vt_fps`, …).
+        name: &'static str,
+        /// Its value.
+        value: f64,
+        /// Why it is rejected.
+        problem: &'static str,
+    },
+    /// A saved state has the wrong number of words.
+    #[error("turbulence state: {found} words, expected {expected}")]
+    StateLength {
+        /// The length of a Dryden state.
+        expected: usize,
+        /// The length given.
+        found: usize,
+    },
+    /// A saved state does not start with the Dryden state tag (wrong data or version).
+    #[error(
+        "turbulence state: word 0 is {found:#018x}, not the Dryden state tag {expected:#018x}"
+    )]
+    StateTag {
+        /// The tag of this format.
+        expected: u64,
+        /// The word found.
+        found: u64,
+    },
+    /// A saved filter state, cached normal or output is NaN or infinite.
+    #[error("turbulence state: word {index} (`{name}`) is not finite ({value})")]
+    NonFiniteState {
+        /// Index of the word.
+        index: usize,
+        /// What the word holds.
+        name: &'static str,
+        /// Its value as f64.
+        value: f64,
+    },
+    /// A saved state is otherwise inconsistent (all-zero generator, bad flag).
+    #[error("turbulence state: {problem}")]
+    InvalidState {
+        /// What is wrong.
+        problem: &'static str,
     },
 }

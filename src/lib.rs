@@ -9,6 +9,10 @@
 //! and classical control ([`control`], [`autopilot`]). Every face (CLI, FMU, Python) calls
 //! the same [`Aircraft::derivatives`].
 //!
+//! The source tree is the layer diagram: [`math`] → [`earth`] → [`model`] (the contracts) →
+//! [`dynamics`] (equations of motion) → [`aircraft`] → [`sim`] and [`analysis`] → [`control`]
+//! → [`recording`]; no module imports a layer after its own.
+//!
 //! Units are the book's: ft, slug, lbf, s, rad (state angles), deg (control surfaces).
 //! Every dimensional name carries its unit (`vt_fps`, `alpha_rad`, `elevator_deg`).
 //!
@@ -24,45 +28,47 @@
 //! ```
 #![warn(missing_docs)]
 
-pub mod actuator;
+// The layers, bottom up: each imports only the layers above it in this list.
 pub mod aircraft;
-pub mod airframe;
-pub mod atmosphere;
-pub mod autopilot;
+pub mod analysis;
 pub mod control;
+pub mod dynamics;
+pub mod earth;
 pub mod error;
-pub mod f16_model;
-pub mod flat_quaternion;
-pub mod free_body;
-pub mod geodesy;
-pub mod gravity;
-pub mod integrators;
-pub mod linearize;
-pub mod modes;
-pub mod quaternion;
+pub mod flight;
+pub mod math;
+pub mod model;
+pub mod names;
 #[cfg(feature = "rerun")]
 pub mod recording;
-pub mod rigid_body;
-pub mod round_earth;
-pub mod schedule;
-pub mod sensors;
-pub mod simulation;
-pub mod solve;
-pub mod table;
-pub mod trajectory;
-pub mod transfer;
-pub mod transport;
-pub mod trim;
-pub mod turbulence;
-pub mod vec3;
-pub mod vector;
+pub mod sim;
 
-pub use actuator::Actuator;
-pub use aircraft::{Aircraft, Derivatives, EnvelopeLimit, VarInfo, VarKind};
-pub use airframe::{AirRelative, Airframe, Gust, Loads};
+// The modules at the crate root where the faces, tests and users have always found them.
+pub use aircraft::{f16_model, transport};
+pub use analysis::{linearize, modes, transfer, trim};
+pub use control::autopilot;
+pub use dynamics::{flat_quaternion, free_body, rigid_body, round_earth, sensors};
+pub use earth::{atmosphere, geodesy, gravity, turbulence};
+pub use math::{quaternion, solve, table, vec3, vector};
+pub use sim::{integrators, schedule, simulation, trajectory};
+
+/// The servo model ([`model::actuator`]) with the F-16's channels
+/// ([`f16_model::actuators`]), at the path the faces have always used.
+pub mod actuator {
+    pub use crate::aircraft::f16_model::actuators::{
+        f16_actuators, F16_AILERON, F16_ELEVATOR, F16_RUDDER, F16_TAU_S,
+    };
+    pub use crate::model::actuator::Actuator;
+}
+
+pub use earth::air::{AirRelative, Gust};
 pub use error::{DataError, ModelError, SimError};
 pub use f16_model::{DataVariant, F16Data, InertiaForm, F16};
 pub use integrators::Integrator;
+pub use model::actuator::Actuator;
+pub use model::aircraft::{Aircraft, Derivatives, EnvelopeLimit, VarInfo, VarKind};
+pub use model::airframe::Airframe;
+pub use model::loads::Loads;
 pub use quaternion::Quaternion;
 pub use simulation::{
     EnvelopePolicy, Event, EventKind, SimConfig, SimSnapshot, Simulation, StepStatus,

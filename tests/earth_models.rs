@@ -313,7 +313,7 @@ fn initialization_round_trips_through_the_outputs() {
         }
         // Ground velocity = air-relative velocity + wind.
         let b = Quaternion::from_euler_rad(x[3], x[4], x[5]);
-        let air = b.rotate_inverse(acsim::airframe::body_velocity_fps(x[0], x[1], x[2]));
+        let air = b.rotate_inverse(acsim::earth::air::body_velocity_fps(x[0], x[1], x[2]));
         for (k, w) in [20.0, -10.0, 2.0].into_iter().enumerate() {
             assert!((o[out::V_NORTH + k] - (air[k] + w)).abs() < 1e-9);
         }

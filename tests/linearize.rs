@@ -4,11 +4,11 @@
 // Matrix checks index rows and columns by number, like the equations they mirror.
 #![allow(clippy::needless_range_loop)]
 
-use acsim::aircraft::{Derivatives, EnvelopeLimit, VarInfo};
 use acsim::linearize::{linearize, DEFAULT_REL_STEP, F16_PARTITIONS};
 use acsim::modes::{eigenvalues, label_from_partitions, modes, ModeName};
 use acsim::transfer::transfer_function;
 use acsim::{trim, Aircraft, ModelError, TrimOptions, TrimTarget, F16};
+use acsim::{Derivatives, EnvelopeLimit, VarInfo};
 use nalgebra::{Complex, DMatrix};
 
 /// A linear test system ẋ = A x + B u, y = C x + D u with known matrices.

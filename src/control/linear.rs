@@ -9,7 +9,7 @@
 
 use nalgebra::{Complex, DMatrix};
 
-use crate::modes::eigenvalues;
+use crate::analysis::modes::eigenvalues;
 
 /// `ẋ = A x + B u`, `y = C x + D u`.
 #[derive(Debug, Clone, PartialEq)]

@@ -2,7 +2,7 @@
 //!
 //! Each block is a `Copy` configuration (validated by its constructor) and a `Copy` state;
 //! `step(&self, &state, input) -> (output, new_state)` has no hidden state, like the
-//! integrators ([`crate::integrators`]), so a controller can be saved, restored and
+//! integrators ([`crate::sim::integrators`]), so a controller can be saved, restored and
 //! vectorized by copying its state.
 //!
 //! Blocks: first-order sections ([`FirstOrderLag`], [`LeadLag`], [`Washout`]) discretized at
@@ -12,6 +12,7 @@
 //! continuous-time helpers (closed-loop state matrix, loop frequency response) used to
 //! justify a design (Stevens & Lewis 3rd ed., Ch. 4).
 
+pub mod autopilot;
 mod filters;
 mod limits;
 pub mod linear;

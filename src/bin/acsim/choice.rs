@@ -201,3 +201,23 @@ pub fn parse_vector<V: acsim::StateVector>(
         )
     })
 }
+
+/// A clap value parser over one of the core's choice tables ([`acsim::names::Named`]): the
+/// table's names are the possible values, its descriptions their help.
+pub fn table_parser<T: Clone + Send + Sync + 'static>(
+    table: &'static [acsim::names::Named<T>],
+) -> impl clap::builder::TypedValueParser<Value = T> {
+    use clap::builder::{PossibleValue, PossibleValuesParser, TypedValueParser};
+    PossibleValuesParser::new(
+        table
+            .iter()
+            .map(|r| PossibleValue::new(r.name).help(r.description)),
+    )
+    .map(move |name: String| {
+        table
+            .iter()
+            .find(|r| r.name == name)
+            .map(|r| r.value.clone())
+            .expect("clap accepts only the table's names")
+    })
+}

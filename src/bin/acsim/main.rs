@@ -45,13 +45,7 @@ enum Command {
 fn run(cli: Cli) -> Result<String, CliError> {
     match &cli.command {
         Command::Derivatives(a) => a.aircraft.build()?.dispatch(a),
-        Command::Simulate(a)
-            if a.earth != simulate::EarthArg::Flat
-                || a.attitude != simulate::AttitudeArg::Euler =>
-        {
-            simulate::run_variant(a)
-        }
-        Command::Simulate(a) => a.aircraft.build()?.dispatch(a),
+        Command::Simulate(a) => simulate::run(a),
         Command::Trim(a) => a.aircraft.build()?.dispatch(a),
         Command::Linearize(a) => a.aircraft.build()?.dispatch(a),
         Command::Autopilot(a) => a.run(),

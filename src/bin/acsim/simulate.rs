@@ -4,31 +4,16 @@
 use std::path::PathBuf;
 use std::time::{Duration, Instant};
 
-use acsim::flat_quaternion::FlatQuaternion;
-use acsim::round_earth::RoundEarth;
+use acsim::dynamics::Equations;
+use acsim::flight::{fly, FlightError, FlightSpec, FlightVisitor, Flyable, Start, Started};
 use acsim::schedule::ControlSchedule;
-use acsim::turbulence::{Dryden, Severity};
-use acsim::{
-    Aircraft, EnvelopePolicy, Integrator, SimConfig, Simulation, StateVector, Trajectory, F16,
-};
+use acsim::turbulence::Severity;
+use acsim::{Aircraft, EnvelopePolicy, Integrator, SimConfig, Simulation, StateVector, Trajectory};
 use clap::{Args, ValueEnum};
 
-use crate::choice::{parse_vector, AircraftArgs, WithAircraft};
+use crate::choice::{parse_vector, table_parser, AircraftArgs, AnyAircraft};
 use crate::error::CliError;
 use crate::trim_cmd::TrimConditionArgs;
-
-/// Integration method.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
-pub enum IntegratorArg {
-    /// Forward Euler.
-    Euler,
-    /// Heun (2nd order).
-    Rk2,
-    /// Classical Runge-Kutta (4th order).
-    Rk4,
-    /// Adaptive Dormand-Prince 5(4).
-    Rk45,
-}
 
 /// Envelope-exit policy.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
@@ -57,19 +42,6 @@ pub enum AttitudeArg {
     Quaternion,
 }
 
-/// Turbulence severity (MIL-F-8785C Dryden).
-#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
-pub enum TurbulenceArg {
-    /// Calm air.
-    None,
-    /// Light (W20 = 15 kt; 1e-2 exceedance aloft).
-    Light,
-    /// Moderate (W20 = 30 kt; 1e-3).
-    Moderate,
-    /// Severe (W20 = 45 kt; 1e-5).
-    Severe,
-}
-
 /// Fly a time simulation and write the trajectory.
 #[derive(Debug, Clone, Args)]
 pub struct SimulateArgs {
@@ -94,8 +66,8 @@ pub struct SimulateArgs {
     #[arg(long, allow_hyphen_values = true)]
     pub max_step_s: Option<f64>,
     /// Integration method.
-    #[arg(long, value_enum, default_value = "rk4")]
-    pub integrator: IntegratorArg,
+    #[arg(long, value_parser = table_parser(&Integrator::TABLE), default_value = "rk4")]
+    pub integrator: Integrator,
     /// Relative tolerance for rk45.
     #[arg(long, default_value_t = 1e-8, allow_hyphen_values = true)]
     pub rtol: f64,
@@ -143,8 +115,8 @@ pub struct SimulateArgs {
     #[arg(long)]
     pub actuators: bool,
     /// Dryden turbulence (MIL-F-8785C).
-    #[arg(long, value_enum, default_value = "none")]
-    pub turbulence: TurbulenceArg,
+    #[arg(long, value_parser = table_parser(&Severity::TABLE), default_value = "none")]
+    pub turbulence: Severity,
     /// Seed of the turbulence (same seed, same gusts).
     #[arg(long, default_value_t = 1)]
     pub seed: u64,
@@ -153,40 +125,12 @@ pub struct SimulateArgs {
     pub quiet: bool,
 }
 
-/// `simulate` with a flat-Earth quaternion or round-Earth F-16: trim (or take --state) in
-/// the book's flat form, convert, fly.
-pub fn run_variant(args: &SimulateArgs) -> Result<String, CliError> {
-    let f16 = match args.aircraft.build()? {
-        crate::choice::AnyAircraft::F16(f) => *f,
-        crate::choice::AnyAircraft::Transport(_) => {
-            let flag = if args.earth == EarthArg::Round {
-                "--earth"
-            } else {
-                "--attitude"
-            };
-            return Err(CliError::usage(
-                flag,
-                "the transport has longitudinal equations only; use --aircraft f16",
-            ));
-        }
-    };
-    let (x0, u0, start) = args.initial(&f16)?;
-    match args.earth {
-        EarthArg::Round => {
-            let round = RoundEarth::new(f16);
-            let x = round
-                .state_from_flat(&x0, args.lat_deg, args.lon_deg, 0.0)
-                .map_err(|e| CliError::usage("--lat-deg/--lon-deg", e.to_string()))?;
-            let start = format!(
-                "{start}, placed at {} deg N, {} deg E on the round Earth",
-                args.lat_deg, args.lon_deg
-            );
-            args.fly(round, x, u0, start)
-        }
-        EarthArg::Flat => {
-            let x = FlatQuaternion::<F16>::from_euler_state(&x0);
-            args.fly(FlatQuaternion::new(f16), x, u0, start)
-        }
+/// `acsim simulate`: parse the flags into a [`FlightSpec`], let the core set the flight up
+/// ([`fly`]), fly and report.
+pub fn run(args: &SimulateArgs) -> Result<String, CliError> {
+    match args.aircraft.build()? {
+        AnyAircraft::F16(f) => args.fly_aircraft(*f),
+        AnyAircraft::Transport(t) => args.fly_aircraft(t),
     }
 }
 
@@ -201,69 +145,143 @@ fn positive(arg: &str, v: f64) -> Result<f64, CliError> {
     }
 }
 
-impl WithAircraft for &SimulateArgs {
-    type Output = String;
+impl SimulateArgs {
+    /// The equations of motion the --earth and --attitude flags choose.
+    fn equations(&self) -> Equations {
+        Equations::from_earth_attitude(
+            self.earth == EarthArg::Round,
+            self.attitude == AttitudeArg::Quaternion,
+        )
+    }
 
-    fn run<A: acsim::Trim>(self, a: A) -> Result<String, CliError> {
-        let (x0, u0, start) = self.initial(&a)?;
-        self.fly(a, x0, u0, start)
+    /// The flight these flags describe for aircraft `a` (whose tables name the vectors).
+    fn spec<A: Aircraft>(&self, a: &A) -> Result<FlightSpec, CliError> {
+        let dt = positive("--dt-s", self.dt_s)?;
+        let integrator = match self.integrator {
+            Integrator::Rk45 { .. } => Integrator::Rk45 {
+                rtol: positive("--rtol", self.rtol)?,
+                atol: positive("--atol", self.atol)?,
+            },
+            other => other,
+        };
+        let state = match &self.state {
+            Some(s) => Some(parse_vector::<A::State>("--state", s, a.state_info())?),
+            None => None,
+        };
+        let controls = match &self.controls {
+            Some(c) => Some(parse_vector::<A::Controls>(
+                "--controls",
+                c,
+                a.control_info(),
+            )?),
+            None => None,
+        };
+        let start = match state {
+            Some(x) => Start::State {
+                state: x.as_slice().to_vec(),
+                controls: controls
+                    .ok_or_else(|| CliError::usage("--controls", "required with --state"))?
+                    .as_slice()
+                    .to_vec(),
+            },
+            None => Start::Trim {
+                target: self.condition.target(self.condition.vt_fps),
+                options: self.condition.options(),
+                controls: controls.map(|c| c.as_slice().to_vec()),
+            },
+        };
+        let mut spec = FlightSpec::new(start);
+        spec.equations = self.equations();
+        spec.actuators = self.actuators;
+        spec.turbulence = self.turbulence;
+        spec.seed = self.seed;
+        spec.lat_deg = self.lat_deg;
+        spec.lon_deg = self.lon_deg;
+        spec.config = SimConfig {
+            integrator,
+            max_step_s: positive("--max-step-s", self.max_step_s.unwrap_or(dt))?,
+            envelope_policy: match self.envelope {
+                EnvelopeArg::Report => EnvelopePolicy::Report,
+                EnvelopeArg::Stop => EnvelopePolicy::Stop,
+            },
+            ground_alt_ft: Some(self.ground_alt_ft),
+        };
+        Ok(spec)
+    }
+
+    /// Set the flight up in the core and fly it.
+    fn fly_aircraft<A: Flyable>(&self, a: A) -> Result<String, CliError> {
+        let spec = self.spec(&a)?;
+        fly(a, &spec, Flight { args: self }).map_err(|e| self.flight_error(e))?
+    }
+
+    /// The core's setup error, pointed at the flag that caused it.
+    fn flight_error(&self, e: FlightError) -> CliError {
+        match e {
+            FlightError::Trim(e) => crate::trim_cmd::trim_error(e),
+            FlightError::Equations { model, .. } => CliError::usage(
+                if self.earth == EarthArg::Round {
+                    "--earth"
+                } else {
+                    "--attitude"
+                },
+                format!("the {model} has longitudinal equations only; use --aircraft f16"),
+            ),
+            FlightError::Placement(e) => CliError::usage("--lat-deg/--lon-deg", e.to_string()),
+            e @ FlightError::NoActuators { .. } => CliError::usage("--actuators", e.to_string()),
+            e @ (FlightError::NoGusts { .. } | FlightError::Turbulence(_)) => {
+                CliError::usage("--turbulence", e.to_string())
+            }
+            e @ FlightError::Wind(_) => CliError::usage("--wind-ned-fps", e.to_string()),
+            e => CliError::usage("--state/--controls", e.to_string()),
+        }
+    }
+
+    /// How the flight started, for the report.
+    fn start_text<A: Aircraft>(&self, started: &Started<A>) -> String {
+        let mut start = match &started.trim {
+            None => String::from("given state"),
+            Some(p) => format!(
+                "{} trim at {} ft/s, {} ft (residual {:.1e})",
+                p.target.kind.name(),
+                p.target.vt_fps,
+                p.target.alt_ft,
+                p.residual
+            ),
+        };
+        if self.state.is_none() && self.controls.is_some() {
+            start += " with the given controls";
+        }
+        if self.equations() == Equations::RoundEarth {
+            start = format!(
+                "{start}, placed at {} deg N, {} deg E on the round Earth",
+                self.lat_deg, self.lon_deg
+            );
+        }
+        start
+    }
+}
+
+/// The CLI's use of a flight: follow the schedule, record, write, report.
+struct Flight<'a> {
+    args: &'a SimulateArgs,
+}
+
+impl<A: Aircraft> FlightVisitor<A> for Flight<'_> {
+    type Output = Result<String, CliError>;
+
+    fn visit<B: Aircraft>(self, sim: Simulation<B>, started: &Started<A>) -> Self::Output {
+        self.args.fly(sim, self.args.start_text(started))
     }
 }
 
 impl SimulateArgs {
-    /// The initial state and controls: --state/--controls, or a trim.
-    fn initial<A: acsim::Trim>(&self, a: &A) -> Result<(A::State, A::Controls, String), CliError> {
-        let (x0, mut u0, mut start) = match &self.state {
-            Some(s) => (
-                parse_vector("--state", s, a.state_info())?,
-                A::Controls::zeros(),
-                String::from("given state"),
-            ),
-            None => {
-                let p = self.condition.trim(a)?;
-                let what = format!(
-                    "{} trim at {} ft/s, {} ft (residual {:.1e})",
-                    p.target.kind.name(),
-                    p.target.vt_fps,
-                    p.target.alt_ft,
-                    p.residual
-                );
-                (p.state, p.controls, what)
-            }
-        };
-        match &self.controls {
-            Some(c) => u0 = parse_vector("--controls", c, a.control_info())?,
-            None if self.state.is_some() => {
-                return Err(CliError::usage("--controls", "required with --state"));
-            }
-            None => {}
-        }
-        if self.state.is_none() && self.controls.is_some() {
-            start += " with the given controls";
-        }
-        Ok((x0, u0, start))
-    }
-
-    /// Fly `a` from `(x0, u0)` and report.
-    fn fly<A: Aircraft>(
-        &self,
-        a: A,
-        x0: A::State,
-        u0: A::Controls,
-        start: String,
-    ) -> Result<String, CliError> {
+    /// Fly `sim` and report.
+    fn fly<A: Aircraft>(&self, mut sim: Simulation<A>, start: String) -> Result<String, CliError> {
         let dt = positive("--dt-s", self.dt_s)?;
         let duration = positive("--duration-s", self.duration_s)?;
-        let max_step = positive("--max-step-s", self.max_step_s.unwrap_or(dt))?;
-        let integrator = match self.integrator {
-            IntegratorArg::Euler => Integrator::Euler,
-            IntegratorArg::Rk2 => Integrator::Rk2,
-            IntegratorArg::Rk4 => Integrator::Rk4,
-            IntegratorArg::Rk45 => Integrator::Rk45 {
-                rtol: positive("--rtol", self.rtol)?,
-                atol: positive("--atol", self.atol)?,
-            },
-        };
+        let integrator = sim.config().integrator;
+        let u0 = *sim.controls();
         let schedule = match &self.schedule {
             None => None,
             Some(p) => {
@@ -271,57 +289,18 @@ impl SimulateArgs {
                     CliError::usage("--schedule", format!("cannot read {}: {e}", p.display()))
                 })?;
                 Some(
-                    ControlSchedule::parse_csv(&text, a.control_info())
+                    ControlSchedule::parse_csv(&text, sim.aircraft().control_info())
                         .map_err(|e| CliError::usage("--schedule", e.to_string()))?,
                 )
             }
         };
-        // Open the output before flying so a bad path fails fast.
         let out_file = match &self.out {
             None => None,
             Some(p) => Some(std::fs::File::create(p).map_err(|e| {
                 CliError::usage("--out", format!("cannot create {}: {e}", p.display()))
             })?),
         };
-        let config = SimConfig {
-            integrator,
-            max_step_s: max_step,
-            envelope_policy: match self.envelope {
-                EnvelopeArg::Report => EnvelopePolicy::Report,
-                EnvelopeArg::Stop => EnvelopePolicy::Stop,
-            },
-            ground_alt_ft: Some(self.ground_alt_ft),
-        };
-        let mut sim = Simulation::new(a.clone(), x0, u0, 0.0, config)
-            .map_err(|e| CliError::usage("--state/--controls", e.to_string()))?;
-        if self.actuators {
-            if a.name() != "f16" {
-                return Err(CliError::usage(
-                    "--actuators",
-                    "the book's actuator data are for the F-16",
-                ));
-            }
-            sim.set_actuators(acsim::actuator::f16_actuators())
-                .map_err(|e| CliError::usage("--actuators", e.to_string()))?;
-        }
-        if self.turbulence != TurbulenceArg::None {
-            let severity = match self.turbulence {
-                TurbulenceArg::Light => Severity::Light,
-                TurbulenceArg::Moderate => Severity::Moderate,
-                _ => Severity::Severe,
-            };
-            let span = a.gust_span_ft().ok_or_else(|| {
-                CliError::usage(
-                    "--turbulence",
-                    format!("the {} model does not take gusts", a.name()),
-                )
-            })?;
-            let d = Dryden::new(severity, span, self.seed)
-                .map_err(|e| CliError::usage("--turbulence", e.to_string()))?;
-            sim.set_turbulence(Some(d))
-                .map_err(|e| CliError::usage("--turbulence", e.to_string()))?;
-        }
-        let mut traj = Trajectory::new(&a);
+        let mut traj = Trajectory::new(sim.aircraft());
         let started = Instant::now();
         let mut last_report = started;
         let quiet = self.quiet;

@@ -2,7 +2,8 @@
 
 use acsim::trim::check_envelope;
 use acsim::{
-    trim, trim_from, Aircraft, StateVector, Trim, TrimKind, TrimOptions, TrimPoint, TrimTarget,
+    trim, trim_from, Aircraft, StateVector, Trim, TrimError, TrimKind, TrimOptions, TrimPoint,
+    TrimTarget,
 };
 use clap::Args;
 use serde_json::{json, Map, Value};
@@ -70,9 +71,18 @@ impl TrimConditionArgs {
 
     /// Trim `a` at the condition; errors name the argument that describes the condition.
     pub fn trim<A: Trim>(&self, a: &A) -> Result<TrimPoint<A>, CliError> {
-        trim(a, &self.target(self.vt_fps), &self.options())
-            .map_err(|e| CliError::usage("trim", e.to_string()))
+        trim(a, &self.target(self.vt_fps), &self.options()).map_err(trim_error)
     }
+}
+
+/// A trim failure as a usage error, naming the CLI's flag that accepts an equilibrium
+/// outside the data envelope.
+pub fn trim_error(e: TrimError) -> CliError {
+    let hint = match e {
+        TrimError::OutsideEnvelope { .. } => " (use --allow-extrapolation to accept it)",
+        _ => "",
+    };
+    CliError::usage("trim", format!("{e}{hint}"))
 }
 
 /// Trim the aircraft at a steady flight condition.

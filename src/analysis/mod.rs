@@ -1,0 +1,7 @@
+//! Layer 6, analysis about an operating point: trim, linearization, modes and transfer
+//! functions (Stevens & Lewis Sec. 3.6–3.8).
+
+pub mod linearize;
+pub mod modes;
+pub mod transfer;
+pub mod trim;
