@@ -46,14 +46,7 @@ pub fn by_name<T>(
     kind: &'static str,
     name: &str,
 ) -> Result<&'static Named<T>, UnknownName> {
-    table
-        .iter()
-        .find(|r| r.name == name)
-        .ok_or_else(|| UnknownName {
-            kind,
-            given: name.to_string(),
-            expected: name_list(table),
-        })
+    find(table, kind, |r| r.name == name, || name.to_string())
 }
 
 /// The row of `table` with `code`.
@@ -62,14 +55,21 @@ pub fn by_code<T>(
     kind: &'static str,
     code: i64,
 ) -> Result<&'static Named<T>, UnknownName> {
-    table
-        .iter()
-        .find(|r| r.code == code)
-        .ok_or_else(|| UnknownName {
-            kind,
-            given: code.to_string(),
-            expected: name_list(table),
-        })
+    find(table, kind, |r| r.code == code, || code.to_string())
+}
+
+/// The first row of `table` that `is` accepts, or the error naming what was `given`.
+fn find<T>(
+    table: &'static [Named<T>],
+    kind: &'static str,
+    is: impl Fn(&Named<T>) -> bool,
+    given: impl FnOnce() -> String,
+) -> Result<&'static Named<T>, UnknownName> {
+    table.iter().find(|r| is(r)).ok_or_else(|| UnknownName {
+        kind,
+        given: given(),
+        expected: name_list(table),
+    })
 }
 
 #[cfg(test)]

@@ -3,17 +3,10 @@
 
 mod common;
 
-use std::process::{Command, Output};
+use std::process::Output;
 
-use common::{floats, reference, rel_err};
+use common::{acsim, fails_with, floats, reference, rel_err};
 use serde_json::Value;
-
-fn acsim(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_acsim"))
-        .args(args)
-        .output()
-        .expect("run acsim")
-}
 
 fn json_of(out: &Output) -> Value {
     assert!(
@@ -88,18 +81,6 @@ fn derivatives_json_reproduces_table_3_5_2() {
     ]);
     let pdot = floats(&json_of(&out)["state_dot"])[6];
     assert!((1.5e-4..2.5e-4).contains(&rel_err(pdot, want[6])));
-}
-
-fn fails_with(args: &[&str], arg: &str) {
-    let out = acsim(args);
-    let err = String::from_utf8_lossy(&out.stderr);
-    assert_eq!(out.status.code(), Some(2), "args {args:?}: stderr {err}");
-    assert!(err.contains(arg), "error should name `{arg}`: {err}");
-    assert_eq!(
-        err.trim().lines().count(),
-        1,
-        "one-line error expected: {err}"
-    );
 }
 
 #[test]

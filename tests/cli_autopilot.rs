@@ -2,20 +2,13 @@
 //! sequence reaches every command within the documented bands; bad schedules are usage
 //! errors (exit code 2).
 
-use std::path::PathBuf;
-use std::process::{Command, Output};
+mod common;
 
-fn acsim(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_acsim"))
-        .args(args)
-        .output()
-        .expect("run acsim")
-}
+use common::acsim;
+use std::path::PathBuf;
 
 fn scratch(name: &str) -> PathBuf {
-    let d = std::env::temp_dir().join(format!("acsim-cli-ap-{}", std::process::id()));
-    std::fs::create_dir_all(&d).unwrap();
-    d.join(name)
+    common::scratch("cli-ap", name)
 }
 
 #[test]

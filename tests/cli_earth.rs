@@ -1,20 +1,13 @@
 //! `acsim simulate` with the issue-7 options: round Earth, quaternion attitude, actuators,
 //! turbulence and wind; bad combinations give one-line errors with exit code 2.
 
-use std::path::PathBuf;
-use std::process::{Command, Output};
+mod common;
 
-fn acsim(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_acsim"))
-        .args(args)
-        .output()
-        .expect("run acsim")
-}
+use common::acsim;
+use std::path::PathBuf;
 
 fn scratch(name: &str) -> PathBuf {
-    let d = std::env::temp_dir().join(format!("acsim-cli-earth-{}", std::process::id()));
-    std::fs::create_dir_all(&d).unwrap();
-    d.join(name)
+    common::scratch("cli-earth", name)
 }
 
 /// Fly 5 s trimmed at 600 ft/s, 10 000 ft, xcg 0.3 with extra flags; (header, rows).

@@ -1,16 +1,11 @@
 //! `acsim gravity`: the JSON contract against published WGS-84 numbers, the table, and
 //! bad input (one-line error naming the argument, exit code 2).
 
-use std::process::{Command, Output};
+mod common;
+
+use common::acsim;
 
 use serde_json::Value;
-
-fn acsim(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_acsim"))
-        .args(args)
-        .output()
-        .expect("run acsim")
-}
 
 fn gravity_json(lat: &str, alt: &str) -> Value {
     let out = acsim(&["gravity", "--lat-deg", lat, "--alt-ft", alt, "--json"]);
@@ -124,16 +119,9 @@ fn table_has_units() {
     }
 }
 
+/// A bad-input error (see [`common::fails_with`]) that prints nothing on stdout.
 fn fails_with(args: &[&str], arg: &str) {
-    let out = acsim(args);
-    let err = String::from_utf8_lossy(&out.stderr);
-    assert_eq!(out.status.code(), Some(2), "args {args:?}: stderr {err}");
-    assert!(err.contains(arg), "error should name `{arg}`: {err}");
-    assert_eq!(
-        err.trim().lines().count(),
-        1,
-        "one-line error expected: {err}"
-    );
+    let out = common::fails_with(args, arg);
     assert!(out.stdout.is_empty());
 }
 

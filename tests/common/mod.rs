@@ -1,5 +1,9 @@
-//! Shared helpers for the integration tests: the reference data set as an oracle.
+//! Shared helpers for the integration tests: the reference data set as an oracle, and the
+//! `acsim` binary run as a user would.
 #![allow(dead_code)]
+
+use std::path::PathBuf;
+use std::process::{Command, Output};
 
 use serde_json::Value;
 
@@ -21,4 +25,34 @@ pub fn floats(v: &Value) -> Vec<f64> {
 /// Relative difference with an absolute floor for values near zero.
 pub fn rel_err(got: f64, want: f64) -> f64 {
     (got - want).abs() / want.abs().max(1e-12)
+}
+
+/// Run the `acsim` binary with `args`.
+pub fn acsim(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_acsim"))
+        .args(args)
+        .output()
+        .expect("run acsim")
+}
+
+/// A scratch file `name` in a directory of this test process, tagged `tag`.
+pub fn scratch(tag: &str, name: &str) -> PathBuf {
+    let d = std::env::temp_dir().join(format!("acsim-{tag}-{}", std::process::id()));
+    std::fs::create_dir_all(&d).unwrap();
+    d.join(name)
+}
+
+/// Run `acsim` with `args` and check it fails as bad input: exit code 2 and a one-line
+/// error naming `arg`. Returns the output for further checks.
+pub fn fails_with(args: &[&str], arg: &str) -> Output {
+    let out = acsim(args);
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(2), "args {args:?}: stderr {err}");
+    assert!(err.contains(arg), "error should name `{arg}`: {err}");
+    assert_eq!(
+        err.trim().lines().count(),
+        1,
+        "one-line error expected: {err}"
+    );
+    out
 }
