@@ -179,6 +179,18 @@ fn component_names(chunks: &[&Chunk]) -> Vec<String> {
     v
 }
 
+/// The line strips of every trail row, in order.
+fn trail_strips(d: &Decoded) -> Vec<Vec<[f32; 3]>> {
+    d.entity(TRAIL_ENTITY)
+        .iter()
+        .flat_map(|c| {
+            c.iter_slices::<&[[f32; 3]]>(LineStrips3D::descriptor_strips().component)
+                .flat_map(|strips| strips.into_iter().map(|s| s.to_vec()).collect::<Vec<_>>())
+                .collect::<Vec<_>>()
+        })
+        .collect()
+}
+
 fn temp_dir(name: &str) -> PathBuf {
     let dir = std::env::temp_dir().join(format!("acsim-recording-{}-{name}", std::process::id()));
     std::fs::create_dir_all(&dir).expect("temp dir");
@@ -386,15 +398,7 @@ fn memory_recording_has_the_expected_entities_components_and_rows() {
     );
 
     // The trail: every position of this short flight, in metres, first to last.
-    let trail: Vec<Vec<[f32; 3]>> = d
-        .entity(TRAIL_ENTITY)
-        .iter()
-        .flat_map(|c| {
-            c.iter_slices::<&[[f32; 3]]>(LineStrips3D::descriptor_strips().component)
-                .flat_map(|strips| strips.into_iter().map(|s| s.to_vec()).collect::<Vec<_>>())
-                .collect::<Vec<_>>()
-        })
-        .collect();
+    let trail = trail_strips(&d);
     assert_eq!(trail.len(), 1, "one strip");
     assert_eq!(trail[0].len(), 301);
     let (north, alt) = (state_col(&traj, "north_ft"), state_col(&traj, "alt_ft"));
@@ -519,15 +523,7 @@ fn transport_pose_comes_from_range_and_pitch_and_long_trails_are_decimated() {
     // No north/east/φ/ψ: north = range, east = 0, φ = ψ = 0 (checked value by value).
     assert_matches_trajectory(&d, &traj);
     assert!(d.entity("plots/range_ft").len() == 1 && d.entity("plots/gamma_deg").len() == 1);
-    let trail: Vec<Vec<[f32; 3]>> = d
-        .entity(TRAIL_ENTITY)
-        .iter()
-        .flat_map(|c| {
-            c.iter_slices::<&[[f32; 3]]>(LineStrips3D::descriptor_strips().component)
-                .flat_map(|strips| strips.into_iter().map(|s| s.to_vec()).collect::<Vec<_>>())
-                .collect::<Vec<_>>()
-        })
-        .collect();
+    let trail = trail_strips(&d);
     let pts = &trail[0];
     assert!(
         pts.len() <= 2000 && pts.len() > 1000,
