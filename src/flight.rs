@@ -79,7 +79,7 @@ impl FlightSpec {
             wind_ned_fps: None,
             actuators: false,
             turbulence: Severity::None,
-            seed: 1,
+            seed: crate::defaults::TURBULENCE_SEED,
             config: SimConfig::default(),
             start,
             lat_deg: 45.0,

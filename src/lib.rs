@@ -28,10 +28,12 @@
 //! ```
 #![warn(missing_docs)]
 
-// The layers, bottom up: each imports only the layers above it in this list.
+// The layers, bottom up (each imports only the layers before it): error, names, defaults →
+// math → earth → model → dynamics → aircraft → sim, analysis → control, flight → recording.
 pub mod aircraft;
 pub mod analysis;
 pub mod control;
+pub mod defaults;
 pub mod dynamics;
 pub mod earth;
 pub mod error;

@@ -118,7 +118,7 @@ pub struct SimulateArgs {
     #[arg(long, value_parser = table_parser(&Severity::TABLE), default_value = "none")]
     pub turbulence: Severity,
     /// Seed of the turbulence (same seed, same gusts).
-    #[arg(long, default_value_t = 1)]
+    #[arg(long, default_value_t = acsim::defaults::TURBULENCE_SEED)]
     pub seed: u64,
     /// No progress line.
     #[arg(long)]
