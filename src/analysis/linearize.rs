@@ -18,6 +18,17 @@ pub use crate::aircraft::transport::TRANSPORT_PARTITIONS;
 /// Central-difference step of variable `i`, relative to `max(|value|, 1)`.
 pub const DEFAULT_REL_STEP: f64 = 1e-5;
 
+/// Which named vector of a [`LinearModel`] a variable belongs to.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Role {
+    /// A state (columns of A and C).
+    State,
+    /// An input (columns of B and D).
+    Input,
+    /// An output (rows of C and D).
+    Output,
+}
+
 /// A linear model with named, unit-carrying rows and columns.
 #[derive(Debug, Clone, PartialEq)]
 pub struct LinearModel {
@@ -170,12 +181,24 @@ impl LinearModel {
         self.select(p.states, p.inputs, p.outputs)
     }
 
-    /// Index of a state, input or output by name.
+    /// Index of a state, input or output by name; `kind` is `state`, `input` or `output`
+    /// (any other kind finds nothing). See [`LinearModel::index_of`].
     pub fn index(&self, kind: &str, name: &str) -> Option<usize> {
-        let info = match kind {
-            "state" => &self.states,
-            "input" => &self.inputs,
-            _ => &self.outputs,
+        let role = match kind {
+            "state" => Role::State,
+            "input" => Role::Input,
+            "output" => Role::Output,
+            _ => return None,
+        };
+        self.index_of(role, name)
+    }
+
+    /// Index of a variable of `role` by name.
+    pub fn index_of(&self, role: Role, name: &str) -> Option<usize> {
+        let info = match role {
+            Role::State => &self.states,
+            Role::Input => &self.inputs,
+            Role::Output => &self.outputs,
         };
         info.iter().position(|v| v.name == name)
     }

@@ -8,7 +8,7 @@
 
 use nalgebra::{Complex, DMatrix};
 
-use crate::analysis::linearize::{LinearModel, UnknownVariable};
+use crate::analysis::linearize::{LinearModel, Role, UnknownVariable};
 use crate::analysis::modes::eigenvalues;
 
 /// A SISO transfer function.
@@ -76,10 +76,10 @@ pub fn transfer_function(
         name: name.to_string(),
     };
     let j = model
-        .index("input", input)
+        .index_of(Role::Input, input)
         .ok_or_else(|| unknown("input", input))?;
     let i = model
-        .index("output", output)
+        .index_of(Role::Output, output)
         .ok_or_else(|| unknown("output", output))?;
     let b = model.b.column(j).into_owned();
     let c = model.c.row(i).into_owned();
