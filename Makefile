@@ -109,6 +109,7 @@ demo: build venv fmu
 test: lint cargo-test pytest
 
 lint: libclang
+	python3 tools/check_layers.py
 	$(CARGO) fmt --all --check
 	$(CARGO) clippy --workspace --all-targets $(FEATURES) -- -D warnings
 

@@ -28,10 +28,11 @@ MAX_ROOT_FILES = 6
 # The core's layers, bottom first: a folder (top-level module) may import only from its own
 # layer and the ones before it.
 CORE_LAYERS = [
+    ["names", "defaults"],
     ["error"],
     ["math"],
-    ["model"],
     ["earth"],
+    ["model"],
     ["dynamics"],
     ["aircraft"],
     ["sim"],

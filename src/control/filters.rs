@@ -3,7 +3,7 @@
 //! Every section is realized as one scalar state in transposed direct form II,
 //! `y = n0 u + x`, `x' = n1 u − m1 y`, i.e. `H(z) = (n0 + n1 z⁻¹) / (1 + m1 z⁻¹)`.
 
-use super::{finite, positive, ControlError};
+use super::error::{finite, positive, ControlError};
 
 /// How a continuous first-order section is mapped to discrete time.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
@@ -53,7 +53,7 @@ impl Section {
     ) -> Result<Section, ControlError> {
         let (b1, b0) = (finite("b1", b1)?, finite("b0", b0)?);
         let a1 = positive("a1", a1)?;
-        let a0 = super::non_negative("a0", a0)?;
+        let a0 = super::error::non_negative("a0", a0)?;
         let dt = positive("dt_s", dt_s)?;
         let tustin = |w: f64| {
             let den = a1 * w + a0;
@@ -201,7 +201,7 @@ impl LeadLag {
         method: Discretization,
     ) -> Result<LeadLag, ControlError> {
         let gain = finite("gain", gain)?;
-        let lead = super::non_negative("tau_lead_s", tau_lead_s)?;
+        let lead = super::error::non_negative("tau_lead_s", tau_lead_s)?;
         let lag = positive("tau_lag_s", tau_lag_s)?;
         Ok(LeadLag {
             gain,

@@ -1,6 +1,6 @@
 //! Static saturation and a slew-rate limiter.
 
-use super::{limits, positive, ControlError};
+use super::error::{limits, positive, ControlError};
 
 /// Clamp to `[min, max]` (stateless).
 #[derive(Debug, Clone, Copy, PartialEq)]

@@ -6,8 +6,8 @@
 //! (Åström & Hägglund): a positive real pole `τ_d/(τ_d + T)`, so no Tustin ringing when `τ_d`
 //! is near the sample time, and the exact gain `kd` on a ramp.
 
+use super::error::{finite, limits, non_negative, positive, ControlError};
 use super::filters::{FilterState, Section};
-use super::{finite, limits, non_negative, positive, ControlError};
 
 /// How the integrator is kept from winding up while the output is limited.
 #[derive(Debug, Clone, Copy, PartialEq)]

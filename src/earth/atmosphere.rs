@@ -11,6 +11,9 @@ const LAPSE_PER_FT: f64 = 0.703e-5;
 const T0_RANKINE: f64 = 519.0;
 /// Temperature at and above the tropopause, °R.
 const T_TROPOPAUSE_RANKINE: f64 = 390.0;
+/// Sea-level density of the book's atmosphere, slug/ft³ (RO in subroutine ADC, Stevens &
+/// Lewis Table 3.5-1 listing); the F-16 data file carries its own copy for the model.
+pub const RHO0_SLUG_PER_FT3: f64 = 2.377e-3;
 /// Gas constant of air used by the book, ft·lbf/(slug·°R).
 pub const GAS_CONSTANT: f64 = 1716.3;
 /// Ratio of specific heats times the gas constant used by the book, ft²/(s²·°R).

@@ -9,3 +9,4 @@ pub mod airframe;
 pub mod loads;
 pub mod partition;
 pub mod pose;
+pub mod variables;

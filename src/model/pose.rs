@@ -2,7 +2,7 @@
 //! [`crate::Aircraft::pose`]) so that a viewer ([`crate::recording`]) draws it without
 //! guessing from variable names.
 
-use crate::model::aircraft::VarKind;
+use crate::model::variables::VarKind;
 
 /// The variables of a sample (state and outputs) that give the aircraft's position and
 /// attitude. A `None` entry reads as zero (e.g. the longitudinal transport has no east

@@ -7,7 +7,7 @@ use re_sdk_types::archetypes::{Scalars, TextLog, Transform3D};
 use re_sdk_types::components::TextLogLevel;
 use re_sdk_types::datatypes::Quaternion;
 
-use super::{
+use super::common::{
     attitude_quaternion, plot_name, ser_err, RecordingError, AIRCRAFT_ENTITY, EVENTS_ENTITY,
     M_PER_FT, PLOTS_ENTITY, TIMELINE,
 };

@@ -2,9 +2,9 @@
 
 use re_sdk::RecordingStream;
 
+use super::common::{finalize, RecordOptions, RecordingError};
 use super::layout::{send_events, Layout};
 use super::scene::{send_scene, send_trail, Trail};
-use super::{finalize, RecordOptions, RecordingError};
 use crate::math::vector::StateVector;
 use crate::model::aircraft::{Aircraft, VarInfo};
 use crate::model::pose::PoseSource;

@@ -11,11 +11,11 @@ use re_sdk_types::archetypes::{LineStrips3D, Mesh3D, ViewCoordinates};
 use re_sdk_types::components::{Color, Radius};
 use re_sdk_types::datatypes::Rgba32;
 
-use super::layout::Layout;
-use super::{
+use super::common::{
     ser_err, RecordOptions, RecordingError, BODY_ENTITY, EVENTS_ENTITY, PLOTS_ENTITY, TIMELINE,
     TRAIL_ENTITY, WORLD_ENTITY,
 };
+use super::layout::Layout;
 use crate::model::aircraft::VarInfo;
 
 /// Evenly decimated flown path: keeps every `stride`-th position, doubling the stride

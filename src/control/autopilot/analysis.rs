@@ -16,7 +16,7 @@ use crate::analysis::modes::eigenvalues;
 use crate::analysis::trim::TrimPoint;
 use crate::control::linear::{loop_margins, LoopMargins, StateSpace};
 use crate::dynamics::rigid_body::idx;
-use crate::earth::atmosphere::air_data;
+use crate::earth::atmosphere::{air_data, RHO0_SLUG_PER_FT3};
 use crate::error::ModelError;
 use crate::model::aircraft::Aircraft;
 
@@ -146,7 +146,7 @@ pub fn analyze(f16: &F16, tp: &TrimPoint<F16>, ap: &Autopilot) -> Result<Analysi
     let (a, b) = (&lm.a, &lm.b);
     let g = &ap.gains;
     let vt0 = tp.state[idx::VT];
-    let qbar = air_data(vt0, tp.state[idx::ALT], 2.377e-3).qbar_psf;
+    let qbar = air_data(vt0, tp.state[idx::ALT], RHO0_SLUG_PER_FT3).qbar_psf;
     let k = ap.surface_scale(qbar);
     let rtod = 180.0 / core::f64::consts::PI;
     let pos = |name: &str| f16.state_info().iter().position(|v| v.name == name);

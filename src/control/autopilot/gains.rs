@@ -2,7 +2,7 @@
 //! the 18 real gains (name, unit, default, description, check) that validation, the FMU's
 //! parameters and Python iterate.
 
-use super::RHO0_SLUG_PER_FT3;
+use crate::earth::atmosphere::RHO0_SLUG_PER_FT3;
 
 /// The controller's gains (named parameters; the FMU exposes each one).
 #[derive(Debug, Clone, Copy, PartialEq)]

@@ -56,7 +56,7 @@ use crate::control::{
     AntiWindup, ControlError, Discretization, FilterState, Pid, PidState, Washout,
 };
 use crate::dynamics::rigid_body::idx;
-use crate::earth::atmosphere::air_data;
+use crate::earth::atmosphere::{air_data, RHO0_SLUG_PER_FT3};
 
 /// Elevator limit, deg (F-16 data range).
 pub const ELEVATOR_MAX_DEG: f64 = 25.0;
@@ -66,8 +66,6 @@ pub const AILERON_MAX_DEG: f64 = 21.5;
 pub const RUDDER_MAX_DEG: f64 = 30.0;
 /// Gravity used by the guidance laws, ft/s² (the model's g).
 pub const G_FPS2: f64 = 32.17;
-/// Sea-level density of the book's atmosphere, slug/ft³.
-pub(crate) const RHO0_SLUG_PER_FT3: f64 = 2.377e-3;
 
 /// The trim used as feed-forward: the controls and α at the design condition.
 #[derive(Debug, Clone, Copy, PartialEq)]

@@ -2,8 +2,10 @@
 
 use super::filters::{dryden_shape, snap, Discrete, FirstOrder, ThirdOrder};
 use super::scales::{dryden_scales, dryden_sigma_p_rps};
+use super::severity::{check, Severity};
 use super::state::DrydenState;
-use super::{check, Gust, Severity, TurbulenceError};
+use crate::earth::air::Gust;
+use crate::error::TurbulenceError;
 
 /// A Dryden turbulence generator for one aircraft (wingspan) and one seed.
 ///

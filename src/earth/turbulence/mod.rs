@@ -67,17 +67,18 @@
 mod dryden;
 mod filters;
 mod scales;
+mod severity;
 mod state;
-
-use crate::names::{self, Named, UnknownName};
 
 pub use dryden::Dryden;
 pub use filters::FILTER_GRID;
-use scales::FPS_PER_KT;
 pub use scales::{
     dryden_psd_u, dryden_psd_v, dryden_psd_w, dryden_scales, dryden_sigma_p_rps, DrydenScales,
-    HIGH_ALTITUDE_ALT_FT, HIGH_ALTITUDE_LENGTH_FT, HIGH_ALTITUDE_LIGHT_FPS, HIGH_ALTITUDE_LIMIT_FT,
-    HIGH_ALTITUDE_MODERATE_FPS, HIGH_ALTITUDE_SEVERE_FPS, LOW_ALTITUDE_LIMIT_FT, MIN_ALTITUDE_FT,
+    HIGH_ALTITUDE_LENGTH_FT, HIGH_ALTITUDE_LIMIT_FT, LOW_ALTITUDE_LIMIT_FT, MIN_ALTITUDE_FT,
+};
+pub use severity::{
+    Severity, HIGH_ALTITUDE_ALT_FT, HIGH_ALTITUDE_LIGHT_FPS, HIGH_ALTITUDE_MODERATE_FPS,
+    HIGH_ALTITUDE_SEVERE_FPS,
 };
 pub use state::{DrydenState, STATE_TAG, STATE_WORDS};
 
@@ -85,125 +86,3 @@ pub use state::{DrydenState, STATE_TAG, STATE_WORDS};
 pub use crate::earth::air::Gust;
 
 pub use crate::error::TurbulenceError;
-
-fn check(
-    name: &'static str,
-    value: f64,
-    ok: bool,
-    problem: &'static str,
-) -> Result<(), TurbulenceError> {
-    if ok {
-        Ok(())
-    } else {
-        Err(TurbulenceError::InvalidInput {
-            name,
-            value,
-            problem,
-        })
-    }
-}
-
-/// Turbulence severity: the low-altitude wind at 20 ft and the high-altitude
-/// probability-of-exceedance curve (MIL-F-8785C §3.7.2, Fig. 7).
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
-pub enum Severity {
-    /// No turbulence: gusts are zero and the state does not advance.
-    None,
-    /// W20 = 15 kt; 10⁻² exceedance curve.
-    Light,
-    /// W20 = 30 kt; 10⁻³ exceedance curve.
-    Moderate,
-    /// W20 = 45 kt; 10⁻⁵ exceedance curve.
-    Severe,
-}
-
-impl Severity {
-    /// The severities by name and FMU code (`turbulence.severity`): the one table the CLI,
-    /// the FMU and Python parse from.
-    pub const TABLE: [Named<Severity>; 4] = [
-        Named {
-            name: "none",
-            code: 0,
-            value: Severity::None,
-            description: "calm air",
-        },
-        Named {
-            name: "light",
-            code: 1,
-            value: Severity::Light,
-            description: "light (W20 = 15 kt; 1e-2 exceedance aloft)",
-        },
-        Named {
-            name: "moderate",
-            code: 2,
-            value: Severity::Moderate,
-            description: "moderate (W20 = 30 kt; 1e-3)",
-        },
-        Named {
-            name: "severe",
-            code: 3,
-            value: Severity::Severe,
-            description: "severe (W20 = 45 kt; 1e-5)",
-        },
-    ];
-
-    /// Parse `none`, `light`, `moderate` or `severe` (ASCII case-insensitive).
-    pub fn from_name(name: &str) -> Result<Self, TurbulenceError> {
-        names::by_name(&Self::TABLE, "severity", &name.to_ascii_lowercase())
-            .map(|r| r.value)
-            .map_err(|_| TurbulenceError::UnknownSeverity {
-                name: name.to_string(),
-            })
-    }
-
-    /// The severity with FMU code `code` ([`Severity::TABLE`]).
-    pub fn from_code(code: i64) -> Result<Self, UnknownName> {
-        names::by_code(&Self::TABLE, "turbulence severity", code).map(|r| r.value)
-    }
-
-    /// The lower-case name accepted by [`Severity::from_name`].
-    pub fn name(self) -> &'static str {
-        Self::TABLE[self as usize].name
-    }
-
-    /// Wind speed at 20 ft, W20, ft/s (MIL-F-8785C: 15, 30, 45 kt).
-    pub fn wind_at_20ft_fps(self) -> f64 {
-        let kt = match self {
-            Severity::None => 0.0,
-            Severity::Light => 15.0,
-            Severity::Moderate => 30.0,
-            Severity::Severe => 45.0,
-        };
-        kt * FPS_PER_KT
-    }
-
-    /// High-altitude RMS intensity σ (all three components), ft/s, from the Fig. 7 curve
-    /// (linear in altitude between the tabulated points, end values held outside).
-    pub fn high_altitude_sigma_fps(self, alt_ft: f64) -> f64 {
-        let curve = match self {
-            Severity::None => return 0.0,
-            Severity::Light => &HIGH_ALTITUDE_LIGHT_FPS,
-            Severity::Moderate => &HIGH_ALTITUDE_MODERATE_FPS,
-            Severity::Severe => &HIGH_ALTITUDE_SEVERE_FPS,
-        };
-        let x = &HIGH_ALTITUDE_ALT_FT;
-        if alt_ft <= x[0] {
-            return curve[0];
-        }
-        for i in 1..x.len() {
-            if alt_ft <= x[i] {
-                let f = (alt_ft - x[i - 1]) / (x[i] - x[i - 1]);
-                return curve[i - 1] + f * (curve[i] - curve[i - 1]);
-            }
-        }
-        curve[x.len() - 1]
-    }
-}
-
-impl core::str::FromStr for Severity {
-    type Err = TurbulenceError;
-
-    fn from_str(name: &str) -> Result<Severity, TurbulenceError> {
-        Severity::from_name(name)
-    }
-}

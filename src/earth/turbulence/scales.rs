@@ -1,10 +1,8 @@
 //! Dryden intensities and scale lengths by altitude and severity (MIL-F-8785C §3.7.2, Figs.
 //! 7, 10, 11) and the spectra they define.
 
-use super::{check, Severity, TurbulenceError};
-
-/// One knot in ft/s: 1852 m per hour, 0.3048 m per ft (both exact by definition).
-pub(super) const FPS_PER_KT: f64 = 1852.0 / 0.3048 / 3600.0;
+use super::severity::{check, Severity};
+use crate::error::TurbulenceError;
 
 /// Below this altitude the low-altitude formulas are used.
 pub const LOW_ALTITUDE_LIMIT_FT: f64 = 1000.0;
@@ -15,26 +13,6 @@ pub const HIGH_ALTITUDE_LIMIT_FT: f64 = 2000.0;
 pub const MIN_ALTITUDE_FT: f64 = 10.0;
 /// Scale length of all three components above 2000 ft (MIL-F-8785C §3.7.2.1).
 pub const HIGH_ALTITUDE_LENGTH_FT: f64 = 1750.0;
-
-/// Altitude breakpoints of the MIL-F-8785C Fig. 7 intensity chart, ft.
-///
-/// The curve values below are those tabulated from the chart in JSBSim's
-/// `src/models/atmosphere/FGWinds.cpp` (`POE_Table`, "Figure 7 from p. 49 of MIL-F-8785C"); the
-/// same curves are used by MATLAB's Dryden block. Outside 500–80 000 ft the end values hold.
-pub const HIGH_ALTITUDE_ALT_FT: [f64; 12] = [
-    500.0, 1750.0, 3750.0, 7500.0, 15000.0, 25000.0, 35000.0, 45000.0, 55000.0, 65000.0, 75000.0,
-    80000.0,
-];
-/// RMS intensity (ft/s) on the 10⁻² probability-of-exceedance curve ("light").
-pub const HIGH_ALTITUDE_LIGHT_FPS: [f64; 12] =
-    [6.6, 6.9, 7.4, 6.7, 4.6, 2.7, 0.4, 0.0, 0.0, 0.0, 0.0, 0.0];
-/// RMS intensity (ft/s) on the 10⁻³ probability-of-exceedance curve ("moderate").
-pub const HIGH_ALTITUDE_MODERATE_FPS: [f64; 12] =
-    [8.6, 9.6, 10.6, 10.1, 8.0, 6.6, 5.0, 4.2, 2.7, 0.0, 0.0, 0.0];
-/// RMS intensity (ft/s) on the 10⁻⁵ probability-of-exceedance curve ("severe").
-pub const HIGH_ALTITUDE_SEVERE_FPS: [f64; 12] = [
-    15.6, 17.6, 23.0, 23.6, 22.1, 20.0, 16.0, 15.1, 12.1, 7.9, 6.2, 5.1,
-];
 
 /// Dryden intensities and scale lengths at one altitude.
 #[derive(Debug, Clone, Copy, PartialEq)]
