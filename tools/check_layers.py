@@ -12,7 +12,8 @@ Checks, per crate:
 - layers (where LAYERS names them): a module in layer i imports only from layers <= i;
 - size: no source file over MAX_LINES lines; at most MAX_ROOT_FILES .rs files directly in src/.
 
-Usage: python3 tools/check_layers.py [--graph]   (exit 1 on a violation)
+Usage: python3 tools/check_layers.py [--graph] [SRC_DIR]   (exit 1 on a violation; with SRC_DIR,
+only that crate, whose root is SRC_DIR/lib.rs, for circles and sizes)
 """
 
 from __future__ import annotations
@@ -43,11 +44,22 @@ CORE_LAYERS = [
     ["lib"],
 ]
 
+# The FMU crate's layers, bottom first: the FMI 2.0 ABI pieces, the generic model machinery,
+# the models, the exported C functions.
+FMU_LAYERS = [
+    ["fmi2"],
+    ["units", "variables", "serialize", "error", "model_description", "documentation", "model",
+     "instance", "package"],
+    ["models"],
+    ["export"],
+    ["lib"],
+]
+
 # crate name, source root, root file, layers (None: circles only)
 CRATES = [
     ("acsim", "src", "lib.rs", CORE_LAYERS),
     ("acsim (CLI)", "src/bin/acsim", "main.rs", None),
-    ("acsim-fmu", "fmu/src", "lib.rs", None),
+    ("acsim-fmu", "fmu/src", "lib.rs", FMU_LAYERS),
     ("acsim-env", "env/src", "lib.rs", None),
 ]
 
@@ -124,8 +136,8 @@ class Crate:
         self.files: dict[tuple[str, ...], Path] = {}
         for p in sorted(src.rglob("*.rs")):
             rel = p.relative_to(src)
-            if rel.parts[0] == "bin" and src.name == "src" and src.parent == ROOT:
-                continue  # the CLI is its own crate
+            if rel.parts[0] == "bin" and root_file == "lib.rs":
+                continue  # each binary is its own crate
             if rel.as_posix() == root_file:
                 mod: tuple[str, ...] = ()
             elif rel.name in ("mod.rs",):
@@ -248,8 +260,10 @@ def name(m: tuple[str, ...]) -> str:
 
 def main() -> int:
     show = "--graph" in sys.argv
+    dirs = [a for a in sys.argv[1:] if not a.startswith("--")]
+    crates = [(d, str(Path(d).resolve()), "lib.rs", None) for d in dirs] or CRATES
     bad = 0
-    for label, src, root_file, layers in CRATES:
+    for label, src, root_file, layers in crates:
         crate = Crate(ROOT / src, root_file)
         g = crate.edges()
         n_edges = sum(len(v) for v in g.values())
@@ -272,14 +286,14 @@ def main() -> int:
                 print(f"{label}: modules outside the declared layers: {', '.join(unknown)}")
                 bad += 1
             root_files = [p for p in (ROOT / src).glob("*.rs")]
-            if len(root_files) > MAX_ROOT_FILES:
+            if src == "src" and len(root_files) > MAX_ROOT_FILES:
                 bad += 1
                 print(f"{label}: {len(root_files)} .rs files directly in {src}/ (at most {MAX_ROOT_FILES})")
         for m, p in sorted(crate.files.items()):
             n = len(p.read_text().splitlines())
             if n > MAX_LINES:
                 bad += 1
-                print(f"{label}: {p.relative_to(ROOT)} has {n} lines (at most {MAX_LINES})")
+                print(f"{label}: {p} has {n} lines (at most {MAX_LINES})")
         if show:
             for m, targets in sorted(g.items()):
                 print(f"  {name(m)} -> {', '.join(name(t) for t in sorted(targets))}")

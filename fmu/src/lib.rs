@@ -7,7 +7,7 @@
 //!
 //! # Layers, bottom up
 //!
-//! Each layer imports only the layers below it (`python3 fmu/check_layers.py` checks this and
+//! Each layer imports only the layers below it (`python3 tools/check_layers.py` checks this and
 //! that no module imports, directly or through others, a module that imports it):
 //!
 //! 1. [`fmi2`]: the standard's C types, the allowed-states table, the importer's logger with

@@ -1,5 +1,6 @@
-"""The env crate's structure a reader can check (issue 13): no import circle among the
-modules of env/src, and no source file over 800 lines in env/."""
+"""The crates' structure a reader can check (issue 13), through tools/check_layers.py (which
+`make lint` also runs): no import circle in src/, fmu/src or env/src, no import up a layer, no
+source file over 800 lines; and the checker really finds a circle."""
 
 from __future__ import annotations
 
@@ -8,27 +9,36 @@ import sys
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[2]
-sys.path.insert(0, str(ROOT / "env"))
-
-import import_graph  # noqa: E402
+CHECK = ROOT / "tools" / "check_layers.py"
 
 
-def test_no_import_circle_in_env_src():
-    edges = import_graph.graph(ROOT / "env" / "src")
-    assert ("tasks", "contract") in edges[("episode",)]  # the graph sees the crate
-    assert import_graph.circles(edges) == []
+def run(*args: str) -> subprocess.CompletedProcess:
+    return subprocess.run([sys.executable, str(CHECK), *args], capture_output=True, text=True)
+
+
+def test_no_import_circle_and_no_import_up_a_layer_in_the_three_crates():
+    out = run()
+    assert out.returncode == 0, out.stdout
+    for crate in ("acsim:", "acsim-fmu:", "acsim-env:"):
+        assert crate in out.stdout  # the checker saw each crate
+    assert "layout: ok" in out.stdout
 
 
 def test_the_checker_finds_a_circle(tmp_path):
     (tmp_path / "lib.rs").write_text("mod a;\nmod b;\n")
     (tmp_path / "a.rs").write_text("use crate::b::B;\npub struct A;\n")
     (tmp_path / "b.rs").write_text("pub struct B(super::a::A);\n")
-    out = subprocess.run(
-        [sys.executable, str(ROOT / "env" / "import_graph.py"), str(tmp_path), "--quiet"],
-        capture_output=True,
-        text=True,
-    )
-    assert out.returncode == 1 and "circle: a <-> b" in out.stdout
+    out = run(str(tmp_path))
+    assert out.returncode == 1 and "import circle: a <-> b" in out.stdout
+
+
+def test_the_checker_follows_reexports(tmp_path):
+    # `use crate::A` names the module that defines A (a), not lib.rs that re-exports it.
+    (tmp_path / "lib.rs").write_text("mod a;\nmod b;\npub use a::A;\n")
+    (tmp_path / "a.rs").write_text("pub struct A;\n")
+    (tmp_path / "b.rs").write_text("use crate::A;\npub struct B(A);\n")
+    out = run(str(tmp_path))
+    assert out.returncode == 0, out.stdout
 
 
 def test_no_env_file_over_800_lines():
