@@ -1,4 +1,4 @@
-//! Dryden turbulence (src/turbulence.rs) against MIL-F-8785C: determinism and exact state
+//! Dryden turbulence (src/earth/turbulence/) against MIL-F-8785C: determinism and exact state
 //! save/restore, the published intensities and scale lengths, and the statistics of long runs
 //! (variance and Welch spectrum) against the analytic Dryden spectra.
 
