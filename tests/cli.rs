@@ -5,7 +5,7 @@ mod common;
 
 use std::process::Output;
 
-use common::{acsim, fails_with, floats, reference, rel_err};
+use common::{acsim, fails_with, floats, reference, rel_err, F16_CONTROLS, F16_STATES};
 use serde_json::Value;
 
 fn json_of(out: &Output) -> Value {
@@ -40,24 +40,7 @@ fn derivatives_json_reproduces_table_3_5_2() {
         .iter()
         .map(|s| s.as_str().unwrap())
         .collect();
-    assert_eq!(
-        names,
-        [
-            "vt_fps",
-            "alpha_rad",
-            "beta_rad",
-            "phi_rad",
-            "theta_rad",
-            "psi_rad",
-            "p_rps",
-            "q_rps",
-            "r_rps",
-            "north_ft",
-            "east_ft",
-            "alt_ft",
-            "power_pct"
-        ]
-    );
+    assert_eq!(names, F16_STATES);
     let want = floats(&reference()["check_cases"]["table_3_5_2"]["xd_expected"]);
     let got = floats(&v["state_dot"]);
     for (i, (g, w)) in got.iter().zip(&want).enumerate() {
@@ -193,24 +176,10 @@ fn trim_json_has_the_contract_fields_and_the_book_values() {
         "--json",
     ]));
     let state = v["state"].as_object().unwrap();
-    for k in [
-        "vt_fps",
-        "alpha_rad",
-        "beta_rad",
-        "phi_rad",
-        "theta_rad",
-        "psi_rad",
-        "p_rps",
-        "q_rps",
-        "r_rps",
-        "north_ft",
-        "east_ft",
-        "alt_ft",
-        "power_pct",
-    ] {
+    for k in F16_STATES {
         assert!(state[k].is_f64(), "state.{k}");
     }
-    for k in ["throttle", "elevator_deg", "aileron_deg", "rudder_deg"] {
+    for k in F16_CONTROLS {
         assert!(v["controls"][k].is_f64(), "controls.{k}");
     }
     assert!(v["residual"].as_f64().unwrap() <= 1e-10);

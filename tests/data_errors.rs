@@ -44,18 +44,86 @@ fn remove_section(section: &str) -> String {
     )
 }
 
-fn load_err(text: &str) -> DataError {
-    match F16Data::from_toml_str(text) {
-        Ok(_) => panic!("the mutated file was accepted"),
-        Err(e) => e,
-    }
-}
-
 fn assert_mentions(e: &DataError, words: &[&str]) {
     let msg = e.to_string();
     for w in words {
         assert!(msg.contains(w), "`{msg}` does not mention `{w}`");
     }
+}
+
+/// What a malformed file must be rejected with.
+#[derive(Debug)]
+enum Want {
+    /// `Shape` naming `table`, its problem mentioning each word.
+    Shape(&'static str, &'static [&'static str]),
+    /// `Axis` naming `table` and `axis`, its problem mentioning each word.
+    Axis(&'static str, &'static str, &'static [&'static str]),
+    /// `NonFinite` at `location` holding `value` (NaN matches NaN).
+    NonFinite(&'static str, f64),
+    /// `InvalidConstant` naming the constant.
+    InvalidConstant(&'static str),
+    /// `Parse`.
+    Parse,
+    /// Exactly this error.
+    Exactly(DataError),
+}
+
+/// One defect: what it is, the mutated file, the error it must give and the words its
+/// message must contain.
+struct Case<'a> {
+    what: &'static str,
+    text: String,
+    want: Want,
+    mentions: &'a [&'a str],
+}
+
+fn case<'a>(what: &'static str, text: String, want: Want, mentions: &'a [&'a str]) -> Case<'a> {
+    Case {
+        what,
+        text,
+        want,
+        mentions,
+    }
+}
+
+fn has_all(what: &str, text: &str, words: &[&str]) {
+    for w in words {
+        assert!(text.contains(w), "{what}: `{text}` does not mention `{w}`");
+    }
+}
+
+/// Load the case's file and check the error against [`Want`] and the message's words.
+fn check(c: &Case) {
+    let e = match F16Data::from_toml_str(&c.text) {
+        Ok(_) => panic!("{}: the mutated file was accepted", c.what),
+        Err(e) => e,
+    };
+    let ok = match (&c.want, &e) {
+        (Want::Shape(t, words), DataError::Shape { table, problem }) => {
+            has_all(c.what, problem, words);
+            table == t
+        }
+        (
+            Want::Axis(t, a, words),
+            DataError::Axis {
+                table,
+                axis,
+                problem,
+            },
+        ) => {
+            has_all(c.what, problem, words);
+            table == t && axis == a
+        }
+        (Want::NonFinite(l, v), DataError::NonFinite { location, value }) => {
+            location == l && (value == v || (v.is_nan() && value.is_nan()))
+        }
+        (Want::InvalidConstant(n), DataError::InvalidConstant { name, .. }) => name == n,
+        (Want::Parse, DataError::Parse { .. }) => true,
+        (Want::Exactly(want), got) => want == got,
+        _ => false,
+    };
+    assert!(ok, "{}: expected {:?}, got {e:?}", c.what, c.want);
+    assert_mentions(&e, c.mentions);
 }
 
 #[test]
@@ -66,121 +134,149 @@ fn the_embedded_files_load() {
 }
 
 #[test]
-fn a_row_with_a_missing_value_is_a_shape_error() {
-    let text = mutate("tables.cx", "[-0.099, -0.081,", "[-0.081,");
-    let e = load_err(&text);
-    match &e {
-        DataError::Shape { table, problem } => {
-            assert_eq!(table, "cx");
-            assert!(
-                problem.contains("row 0") && problem.contains("11"),
-                "{problem}"
-            );
-        }
-        other => panic!("expected Shape, got {other:?}"),
+fn each_defect_is_its_own_typed_error_naming_the_table_and_problem() {
+    let cases = [
+        case(
+            "a row with a missing value is a shape error",
+            mutate("tables.cx", "[-0.099, -0.081,", "[-0.081,"),
+            Want::Shape("cx", &["row 0", "11"]),
+            &["`cx`", "row 0"],
+        ),
+        case(
+            "a missing row is a shape error",
+            mutate(
+                "tables.dnda",
+                "values = [\n  [",
+                "values = [\n  [1.0, 2.0, 3.0, 4.0, 5.0, 6.0, 7.0, 8.0, 9.0, 10.0, 11.0, 12.0],\n  [",
+            ),
+            Want::Shape("dnda", &[]),
+            &["`dnda`", "8 rows"],
+        ),
+        case(
+            "non-monotonic breakpoints are an axis error",
+            mutate("tables.cm", "5.0, 10.0, 15.0", "10.0, 5.0, 15.0"),
+            Want::Axis("cm", "alpha_deg", &["increasing"]),
+            &["`cm`", "alpha_deg", "increasing"],
+        ),
+        case(
+            "a repeated breakpoint is an axis error",
+            mutate("tables.thrust_mil", "0.4, 0.6", "0.4, 0.4"),
+            Want::Axis("thrust_mil", "mach", &[]),
+            &["`thrust_mil`", "mach"],
+        ),
+        case(
+            // DataError::NonFinite documents its location as a table cell such as `cx[2][5]`.
+            "NaN in a table is a non-finite error naming the cell (dndr row 2, column 2)",
+            mutate(
+                "tables.dndr",
+                "[-0.037, -0.041, -0.038,",
+                "[-0.037, -0.041, nan,",
+            ),
+            Want::NonFinite("dndr[2][2]", f64::NAN),
+            &["dndr[2][2]"],
+        ),
+        case(
+            "infinity in a 1-D table is a non-finite error",
+            mutate("tables.cz0", "values = [0.77,", "values = [inf,"),
+            Want::NonFinite("cz0[0]", f64::INFINITY),
+            &["cz0"],
+        ),
+        case(
+            "NaN in a breakpoint is an axis error",
+            mutate("tables.dlda", "-30.0, -20.0", "nan, -20.0"),
+            Want::Axis("dlda", "beta_deg", &[]),
+            &["`dlda`", "beta_deg"],
+        ),
+        case(
+            "NaN in a constant is a non-finite error",
+            mutate("constants", "span_ft = 30.0", "span_ft = nan"),
+            Want::NonFinite("constants.span_ft", f64::NAN),
+            &["span_ft"],
+        ),
+        case(
+            "an unknown table is named",
+            format!(
+                "{EMBEDDED_F16_TOML}\n[tables.cy_extra]\ncols = {{ name = \"alpha_deg\", breakpoints = [0.0, 1.0] }}\nvalues = [0.0, 1.0]\n"
+            ),
+            Want::Shape("cy_extra", &[]),
+            &["cy_extra"],
+        ),
+        case(
+            "an unknown field is a parse error naming it",
+            mutate(
+                "constants",
+                "span_ft = 30.0",
+                "span_ft = 30.0\nspan_m = 9.144",
+            ),
+            Want::Parse,
+            &["span_m"],
+        ),
+        case(
+            "a wrong axis name is an axis error",
+            mutate(
+                "tables.cx",
+                "name = \"elevator_deg\"",
+                "name = \"elev_deg\"",
+            ),
+            Want::Axis("cx", "elev_deg", &["elevator_deg"]),
+            &["`cx`", "elev_deg", "elevator_deg"],
+        ),
+        case(
+            "a 2-D table given as 1-D is a shape error",
+            format!(
+                "{}\n[tables.clr]\nrows = {{ name = \"beta_deg\", breakpoints = [0.0, 1.0] }}\ncols = {{ name = \"alpha_deg\", breakpoints = [-10.0, -5.0, 0.0, 5.0, 10.0, 15.0, 20.0, 25.0, 30.0, 35.0, 40.0, 45.0] }}\nvalues = [[0.0], [1.0]]\n",
+                remove_section("tables.clr")
+            ),
+            Want::Shape("clr", &[]),
+            &["`clr`", "1-D"],
+        ),
+        case(
+            // The aero tables share cx's alpha axis.
+            "an axis that differs from the shared one is an axis error",
+            mutate("tables.cnp", "40.0, 45.0", "40.0, 46.0"),
+            Want::Axis("cnp", "alpha_deg", &[]),
+            &["`cnp`", "`cx`"],
+        ),
+        case(
+            "a negative span is an invalid constant",
+            mutate("constants", "span_ft = 30.0", "span_ft = -30.0"),
+            Want::Exactly(DataError::InvalidConstant {
+                name: "span_ft".into(),
+                value: -30.0,
+                problem: "must be positive".into(),
+            }),
+            &["span_ft", "-30"],
+        ),
+        case(
+            "a non-positive-definite inertia is rejected",
+            mutate(
+                "constants",
+                "jxz_slug_ft2 = 982.0",
+                "jxz_slug_ft2 = 30000.0",
+            ),
+            Want::InvalidConstant("jxz_slug_ft2"),
+            &[],
+        ),
+        case(
+            "an inverted envelope range is rejected",
+            mutate(
+                "envelope",
+                "alpha_deg = [-10.0, 45.0]",
+                "alpha_deg = [45.0, -10.0]",
+            ),
+            Want::InvalidConstant("envelope.alpha_deg"),
+            &["alpha_deg"],
+        ),
+        case(
+            "a correction beyond its table is rejected",
+            mutate("[corrections.nasa_damping]", "index = 11", "index = 12"),
+            Want::Shape("cyp", &[]),
+            &["`cyp`", "12"],
+        ),
+    ];
+    for c in &cases {
+        check(c);
     }
-    assert_mentions(&e, &["`cx`", "row 0"]);
-}
-
-#[test]
-fn a_missing_row_is_a_shape_error() {
-    let text = mutate(
-        "tables.dnda",
-        "values = [\n  [",
-        "values = [\n  [1.0, 2.0, 3.0, 4.0, 5.0, 6.0, 7.0, 8.0, 9.0, 10.0, 11.0, 12.0],\n  [",
-    );
-    let e = load_err(&text);
-    assert!(
-        matches!(&e, DataError::Shape { table, .. } if table == "dnda"),
-        "{e:?}"
-    );
-    assert_mentions(&e, &["`dnda`", "8 rows"]);
-}
-
-#[test]
-fn non_monotonic_breakpoints_are_an_axis_error() {
-    let text = mutate("tables.cm", "5.0, 10.0, 15.0", "10.0, 5.0, 15.0");
-    let e = load_err(&text);
-    match &e {
-        DataError::Axis {
-            table,
-            axis,
-            problem,
-        } => {
-            assert_eq!(table, "cm");
-            assert_eq!(axis, "alpha_deg");
-            assert!(problem.contains("increasing"), "{problem}");
-        }
-        other => panic!("expected Axis, got {other:?}"),
-    }
-    assert_mentions(&e, &["`cm`", "alpha_deg", "increasing"]);
-}
-
-#[test]
-fn a_repeated_breakpoint_is_an_axis_error() {
-    let text = mutate("tables.thrust_mil", "0.4, 0.6", "0.4, 0.4");
-    let e = load_err(&text);
-    assert!(
-        matches!(&e, DataError::Axis { table, axis, .. } if table == "thrust_mil" && axis == "mach"),
-        "{e:?}"
-    );
-    assert_mentions(&e, &["`thrust_mil`", "mach"]);
-}
-
-#[test]
-fn nan_in_a_table_is_a_non_finite_error_naming_the_cell() {
-    // dndr row 2, column 2 (TOML has `nan`). DataError::NonFinite documents its location as a
-    // table cell such as `cx[2][5]`.
-    let text = mutate(
-        "tables.dndr",
-        "[-0.037, -0.041, -0.038,",
-        "[-0.037, -0.041, nan,",
-    );
-    let e = load_err(&text);
-    match &e {
-        DataError::NonFinite { location, value } => {
-            assert!(value.is_nan());
-            assert_eq!(location, "dndr[2][2]");
-        }
-        other => panic!("expected NonFinite naming dndr[2][2], got {other:?}"),
-    }
-    assert_mentions(&e, &["dndr[2][2]"]);
-}
-
-#[test]
-fn infinity_in_a_1d_table_is_a_non_finite_error() {
-    let text = mutate("tables.cz0", "values = [0.77,", "values = [inf,");
-    let e = load_err(&text);
-    match &e {
-        DataError::NonFinite { location, value } => {
-            assert_eq!(*value, f64::INFINITY);
-            assert_eq!(location, "cz0[0]");
-        }
-        other => panic!("expected NonFinite naming cz0[0], got {other:?}"),
-    }
-    assert_mentions(&e, &["cz0"]);
-}
-
-#[test]
-fn nan_in_a_breakpoint_is_an_axis_error() {
-    let text = mutate("tables.dlda", "-30.0, -20.0", "nan, -20.0");
-    let e = load_err(&text);
-    assert!(
-        matches!(&e, DataError::Axis { table, axis, .. } if table == "dlda" && axis == "beta_deg"),
-        "{e:?}"
-    );
-    assert_mentions(&e, &["`dlda`", "beta_deg"]);
-}
-
-#[test]
-fn nan_in_a_constant_is_a_non_finite_error() {
-    let text = mutate("constants", "span_ft = 30.0", "span_ft = nan");
-    let e = load_err(&text);
-    assert!(
-        matches!(&e, DataError::NonFinite { location, .. } if location == "constants.span_ft"),
-        "{e:?}"
-    );
-    assert_mentions(&e, &["span_ft"]);
 }
 
 #[test]
@@ -188,28 +284,18 @@ fn a_missing_table_is_named() {
     for key in ["cnr", "cx", "thrust_max", "dldr"] {
         let text = remove_section(&format!("tables.{key}"));
         assert!(!text.contains(&format!("[tables.{key}]")));
-        let e = load_err(&text);
-        assert_eq!(
-            e,
-            DataError::MissingTable {
-                table: key.to_string()
-            }
-        );
-        assert_mentions(&e, &[&format!("`{key}`"), "missing"]);
+        let missing = DataError::MissingTable {
+            table: key.to_string(),
+        };
+        let mention = format!("`{key}`");
+        let words = [mention.as_str(), "missing"];
+        check(&case(
+            "a missing table",
+            text,
+            Want::Exactly(missing),
+            &words,
+        ));
     }
-}
-
-#[test]
-fn an_unknown_table_is_named() {
-    let text = format!(
-        "{EMBEDDED_F16_TOML}\n[tables.cy_extra]\ncols = {{ name = \"alpha_deg\", breakpoints = [0.0, 1.0] }}\nvalues = [0.0, 1.0]\n"
-    );
-    let e = load_err(&text);
-    assert!(
-        matches!(&e, DataError::Shape { table, .. } if table == "cy_extra"),
-        "{e:?}"
-    );
-    assert_mentions(&e, &["cy_extra"]);
 }
 
 #[test]
@@ -220,126 +306,8 @@ fn garbage_is_a_parse_error() {
         "[meta]\nname = 3\n",
         &EMBEDDED_F16_TOML[..EMBEDDED_F16_TOML.len() / 2],
     ] {
-        let e = load_err(text);
-        assert!(matches!(e, DataError::Parse { .. }), "{e:?}");
-        assert_mentions(&e, &["parse"]);
+        check(&case("garbage", text.to_string(), Want::Parse, &["parse"]));
     }
-}
-
-#[test]
-fn an_unknown_field_is_a_parse_error_naming_it() {
-    let text = mutate(
-        "constants",
-        "span_ft = 30.0",
-        "span_ft = 30.0\nspan_m = 9.144",
-    );
-    let e = load_err(&text);
-    assert!(matches!(e, DataError::Parse { .. }), "{e:?}");
-    assert_mentions(&e, &["span_m"]);
-}
-
-#[test]
-fn a_wrong_axis_name_is_an_axis_error() {
-    let text = mutate(
-        "tables.cx",
-        "name = \"elevator_deg\"",
-        "name = \"elev_deg\"",
-    );
-    let e = load_err(&text);
-    match &e {
-        DataError::Axis {
-            table,
-            axis,
-            problem,
-        } => {
-            assert_eq!(table, "cx");
-            assert_eq!(axis, "elev_deg");
-            assert!(problem.contains("elevator_deg"), "{problem}");
-        }
-        other => panic!("expected Axis, got {other:?}"),
-    }
-    assert_mentions(&e, &["`cx`", "elev_deg", "elevator_deg"]);
-}
-
-#[test]
-fn a_2d_table_given_as_1d_is_a_shape_error() {
-    let text = remove_section("tables.clr");
-    let text = format!(
-        "{text}\n[tables.clr]\nrows = {{ name = \"beta_deg\", breakpoints = [0.0, 1.0] }}\ncols = {{ name = \"alpha_deg\", breakpoints = [-10.0, -5.0, 0.0, 5.0, 10.0, 15.0, 20.0, 25.0, 30.0, 35.0, 40.0, 45.0] }}\nvalues = [[0.0], [1.0]]\n"
-    );
-    let e = load_err(&text);
-    assert!(
-        matches!(&e, DataError::Shape { table, .. } if table == "clr"),
-        "{e:?}"
-    );
-    assert_mentions(&e, &["`clr`", "1-D"]);
-}
-
-#[test]
-fn an_axis_that_differs_from_the_shared_one_is_an_axis_error() {
-    // The aero tables share cx's alpha axis.
-    let text = mutate("tables.cnp", "40.0, 45.0", "40.0, 46.0");
-    let e = load_err(&text);
-    assert!(
-        matches!(&e, DataError::Axis { table, axis, .. } if table == "cnp" && axis == "alpha_deg"),
-        "{e:?}"
-    );
-    assert_mentions(&e, &["`cnp`", "`cx`"]);
-}
-
-#[test]
-fn a_negative_span_is_an_invalid_constant() {
-    let text = mutate("constants", "span_ft = 30.0", "span_ft = -30.0");
-    let e = load_err(&text);
-    assert_eq!(
-        e,
-        DataError::InvalidConstant {
-            name: "span_ft".into(),
-            value: -30.0,
-            problem: "must be positive".into()
-        }
-    );
-    assert_mentions(&e, &["span_ft", "-30"]);
-}
-
-#[test]
-fn a_non_positive_definite_inertia_is_rejected() {
-    let text = mutate(
-        "constants",
-        "jxz_slug_ft2 = 982.0",
-        "jxz_slug_ft2 = 30000.0",
-    );
-    let e = load_err(&text);
-    assert!(
-        matches!(&e, DataError::InvalidConstant { name, .. } if name == "jxz_slug_ft2"),
-        "{e:?}"
-    );
-}
-
-#[test]
-fn an_inverted_envelope_range_is_rejected() {
-    let text = mutate(
-        "envelope",
-        "alpha_deg = [-10.0, 45.0]",
-        "alpha_deg = [45.0, -10.0]",
-    );
-    let e = load_err(&text);
-    assert!(
-        matches!(&e, DataError::InvalidConstant { name, .. } if name == "envelope.alpha_deg"),
-        "{e:?}"
-    );
-    assert_mentions(&e, &["alpha_deg"]);
-}
-
-#[test]
-fn a_correction_beyond_its_table_is_rejected() {
-    let text = mutate("[corrections.nasa_damping]", "index = 11", "index = 12");
-    let e = load_err(&text);
-    assert!(
-        matches!(&e, DataError::Shape { table, .. } if table == "cyp"),
-        "{e:?}"
-    );
-    assert_mentions(&e, &["`cyp`", "12"]);
 }
 
 #[test]

@@ -24,7 +24,7 @@ fn f16() -> F16 {
     F16::new().with_xcg(0.35).unwrap()
 }
 
-#[derive(Clone, Copy)]
+#[derive(Debug, Clone, Copy)]
 enum Method {
     Euler,
     Rk2,
@@ -90,24 +90,19 @@ fn the_flight_is_nontrivial_and_stays_in_one_alpha_segment() {
     }
 }
 
+/// Halving the step divides a method's global error by 2^order: 16 for RK4, 4 for RK2
+/// (Heun), 2 for Euler, each over steps small enough to be in the asymptotic range.
 #[test]
-fn rk4_error_falls_16_fold_when_dt_halves() {
-    for r in ratios(Method::Rk4, &[0.04, 0.02, 0.01]) {
-        assert!((12.0..=20.0).contains(&r), "RK4 error ratio {r}");
-    }
-}
-
-#[test]
-fn rk2_error_falls_4_fold_when_dt_halves() {
-    for r in ratios(Method::Rk2, &[0.02, 0.01, 0.005]) {
-        assert!((3.4..=4.6).contains(&r), "RK2 error ratio {r}");
-    }
-}
-
-#[test]
-fn euler_error_halves_when_dt_halves() {
-    for r in ratios(Method::Euler, &[0.005, 0.0025, 0.00125]) {
-        assert!((1.7..=2.3).contains(&r), "Euler error ratio {r}");
+fn fixed_step_error_falls_by_two_to_the_order_when_dt_halves() {
+    let cases = [
+        (Method::Rk4, [0.04, 0.02, 0.01], 12.0..=20.0),
+        (Method::Rk2, [0.02, 0.01, 0.005], 3.4..=4.6),
+        (Method::Euler, [0.005, 0.0025, 0.00125], 1.7..=2.3),
+    ];
+    for (method, dts, range) in cases {
+        for r in ratios(method, &dts) {
+            assert!(range.contains(&r), "{method:?} error ratio {r}");
+        }
     }
 }
 

@@ -7,35 +7,11 @@
 use acsim::f16_model::{F16Controls, F16State};
 use acsim::free_body::FreeBody;
 use acsim::transport::{TransportControls, TransportState};
-use acsim::{Aircraft, ModelError, Transport, TransportConfig, F16};
+use acsim::{Aircraft, ModelError, StateVector, Transport, TransportConfig, F16};
 use proptest::prelude::*;
 
-/// The documented variable names, in vector order (DESIGN.md §3).
-const F16_STATES: [&str; 13] = [
-    "vt_fps",
-    "alpha_rad",
-    "beta_rad",
-    "phi_rad",
-    "theta_rad",
-    "psi_rad",
-    "p_rps",
-    "q_rps",
-    "r_rps",
-    "north_ft",
-    "east_ft",
-    "alt_ft",
-    "power_pct",
-];
-const F16_CONTROLS: [&str; 4] = ["throttle", "elevator_deg", "aileron_deg", "rudder_deg"];
-const TRANSPORT_STATES: [&str; 6] = [
-    "vt_fps",
-    "alpha_rad",
-    "theta_rad",
-    "q_rps",
-    "alt_ft",
-    "range_ft",
-];
-const TRANSPORT_CONTROLS: [&str; 2] = ["throttle", "elevator_deg"];
+mod common;
+use common::{F16_CONTROLS, F16_STATES, TRANSPORT_CONTROLS, TRANSPORT_STATES};
 
 const PI: f64 = std::f64::consts::PI;
 
@@ -97,6 +73,46 @@ fn is_non_finite<T>(r: &Result<T, ModelError>, kind: &str, name: &str) -> bool {
         if *k == kind && *n == name && !value.is_finite())
 }
 
+/// Set F-16 state `i` to `v` and check the derivative is `ModelError::OutOfDomain` naming
+/// that state and value.
+fn out_of_domain(mut x: F16State, u: F16Controls, i: usize, v: f64) -> Result<(), String> {
+    x[i] = v;
+    match F16::new().derivatives(&x, &u) {
+        Err(ModelError::OutOfDomain { name, value, .. }) if name == F16_STATES[i] && value == v => {
+            Ok(())
+        }
+        r => Err(format!("{} = {v}: {:?}", F16_STATES[i], r.map(|_| ()))),
+    }
+}
+
+/// Put `bad` into variable `i` of the concatenated (state, controls) and check the derivative
+/// is `ModelError::NonFinite` naming that variable (`states`/`controls` are the documented
+/// names).
+fn poisoned<A: Aircraft>(
+    ac: &A,
+    mut x: A::State,
+    mut u: A::Controls,
+    i: usize,
+    bad: f64,
+    states: &[&str],
+    controls: &[&str],
+) -> Result<(), String> {
+    let n = states.len();
+    let (kind, name) = if i < n {
+        x.as_mut_slice()[i] = bad;
+        ("state", states[i])
+    } else {
+        u.as_mut_slice()[i - n] = bad;
+        ("control", controls[i - n])
+    };
+    let r = ac.derivatives(&x, &u);
+    if is_non_finite(&r, kind, name) {
+        Ok(())
+    } else {
+        Err(format!("{kind} {name} = {bad}: {:?}", r.map(|_| ())))
+    }
+}
+
 proptest! {
     #![proptest_config(ProptestConfig::with_cases(2000))]
 
@@ -130,44 +146,18 @@ proptest! {
         prop_assert!(all_finite(&d.outputs), "outputs {:?}", d.outputs);
     }
 
+    /// Both aircraft: `i` picks one of the F-16's 17 inputs and one of the transport's 8.
     #[test]
-    fn f16_non_finite_input_is_a_typed_error_naming_it(
-        x in f16_state(),
-        u in f16_controls(),
-        i in 0usize..17,
+    fn a_non_finite_input_is_a_typed_error_naming_it(
+        (xf, uf) in (f16_state(), f16_controls()),
+        (xt, ut) in (transport_state(), transport_controls()),
+        i in 0usize..(17 * 8),
         bad in non_finite(),
     ) {
-        let ac = F16::new();
-        let (mut x, mut u) = (x, u);
-        let (kind, name) = if i < 13 {
-            x[i] = bad;
-            ("state", F16_STATES[i])
-        } else {
-            u[i - 13] = bad;
-            ("control", F16_CONTROLS[i - 13])
-        };
-        let r = ac.derivatives(&x, &u);
-        prop_assert!(is_non_finite(&r, kind, name), "{kind} {name} = {bad}: {:?}", r);
-    }
-
-    #[test]
-    fn transport_non_finite_input_is_a_typed_error_naming_it(
-        x in transport_state(),
-        u in transport_controls(),
-        i in 0usize..8,
-        bad in non_finite(),
-    ) {
-        let ac = Transport::new();
-        let (mut x, mut u) = (x, u);
-        let (kind, name) = if i < 6 {
-            x[i] = bad;
-            ("state", TRANSPORT_STATES[i])
-        } else {
-            u[i - 6] = bad;
-            ("control", TRANSPORT_CONTROLS[i - 6])
-        };
-        let r = ac.derivatives(&x, &u);
-        prop_assert!(is_non_finite(&r, kind, name), "{kind} {name} = {bad}: {:?}", r);
+        let f16 = poisoned(&F16::new(), xf, uf, i % 17, bad, &F16_STATES, &F16_CONTROLS);
+        prop_assert!(f16.is_ok(), "F-16: {}", f16.unwrap_err());
+        let tr = poisoned(&Transport::new(), xt, ut, i / 17, bad, &TRANSPORT_STATES, &TRANSPORT_CONTROLS);
+        prop_assert!(tr.is_ok(), "transport: {}", tr.unwrap_err());
     }
 
     #[test]
@@ -176,13 +166,8 @@ proptest! {
         u in f16_controls(),
         vt in prop_oneof![Just(0.0), Just(-0.0), -1000.0..0.0f64],
     ) {
-        let mut x = x;
-        x[0] = vt;
-        let r = F16::new().derivatives(&x, &u);
-        prop_assert!(
-            matches!(r, Err(ModelError::OutOfDomain { name: "vt_fps", value, .. }) if value == vt),
-            "vt {vt}: {:?}", r
-        );
+        let r = out_of_domain(x, u, 0, vt);
+        prop_assert!(r.is_ok(), "{}", r.unwrap_err());
     }
 
     #[test]
@@ -191,13 +176,8 @@ proptest! {
         u in f16_controls(),
         alt in prop_oneof![Just(-10_000.0), -1e7..-10_000.0f64],
     ) {
-        let mut x = x;
-        x[11] = alt;
-        let r = F16::new().derivatives(&x, &u);
-        prop_assert!(
-            matches!(r, Err(ModelError::OutOfDomain { name: "alt_ft", value, .. }) if value == alt),
-            "alt {alt}: {:?}", r
-        );
+        let r = out_of_domain(x, u, 11, alt);
+        prop_assert!(r.is_ok(), "{}", r.unwrap_err());
     }
 
     #[test]

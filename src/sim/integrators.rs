@@ -99,44 +99,63 @@ impl FromStr for Integrator {
     }
 }
 
-/// One forward-Euler step.
-#[inline]
-pub fn euler_step<V: StateVector, E>(
-    mut f: impl FnMut(&V) -> Result<V, E>,
-    x: &V,
-    h: f64,
-) -> Result<V, E> {
-    euler_step_at(|_, x| f(x), x, h)
+/// A time-varying right-hand side `f(τ, x)`, τ the offset into the step, s; an error
+/// stops the step.
+pub trait Rhs<V, E>: FnMut(f64, &V) -> Result<V, E> {}
+impl<V, E, F: FnMut(f64, &V) -> Result<V, E>> Rhs<V, E> for F {}
+
+/// The autonomous form `name(f(x), x, ...)` of a time-varying integrator `at(f(τ, x), x, ...)`:
+/// the offset τ ignored.
+macro_rules! autonomous {
+    ($(#[$doc:meta])* $name:ident => $at:ident($x:ident $(, $arg:ident: $ty:ty)*) -> $ret:ty) => {
+        $(#[$doc])*
+        #[inline]
+        pub fn $name<V: StateVector, E>(
+            mut f: impl FnMut(&V) -> Result<V, E>,
+            $x: &V,
+            $($arg: $ty),*
+        ) -> $ret {
+            $at(|_, x| f(x), $x $(, $arg)*)
+        }
+    };
 }
+
+autonomous!(
+    /// One forward-Euler step.
+    euler_step => euler_step_at(x, h: f64) -> Result<V, E>
+);
+autonomous!(
+    /// One Heun (RK2) step.
+    rk2_step => rk2_step_at(x, h: f64) -> Result<V, E>
+);
+autonomous!(
+    /// One classical RK4 step.
+    rk4_step => rk4_step_at(x, h: f64) -> Result<V, E>
+);
+autonomous!(
+    /// One Dormand–Prince step: the 5th-order solution and the scaled error norm
+    /// (RMS of `err_i / (atol + rtol·max(|x_i|, |x_new_i|))`; ≤ 1 means accepted).
+    dopri5_step => dopri5_step_at(x, h: f64, rtol: f64, atol: f64) -> Result<(V, f64), E>
+);
+autonomous!(
+    /// Integrate over `duration` with Dormand–Prince, landing exactly on the end, starting
+    /// with step `h0` (clipped to the interval). Standard controller: safety 0.9, growth
+    /// within [0.2, 5], exponent 1/5.
+    rk45_integrate => rk45_integrate_at(
+        x0, duration: f64, h0: f64, rtol: f64, atol: f64
+    ) -> Result<AdaptiveOutcome<V>, AdaptiveError<E>>
+);
 
 /// One forward-Euler step of a time-varying right-hand side `f(τ, x)`, τ the offset into
 /// the step (here 0).
 #[inline]
-pub fn euler_step_at<V: StateVector, E>(
-    mut f: impl FnMut(f64, &V) -> Result<V, E>,
-    x: &V,
-    h: f64,
-) -> Result<V, E> {
+pub fn euler_step_at<V: StateVector, E>(mut f: impl Rhs<V, E>, x: &V, h: f64) -> Result<V, E> {
     Ok(x.add_scaled(h, &f(0.0, x)?))
-}
-
-/// One Heun (RK2) step.
-#[inline]
-pub fn rk2_step<V: StateVector, E>(
-    mut f: impl FnMut(&V) -> Result<V, E>,
-    x: &V,
-    h: f64,
-) -> Result<V, E> {
-    rk2_step_at(|_, x| f(x), x, h)
 }
 
 /// One Heun (RK2) step of `f(τ, x)` (stages at τ = 0 and h).
 #[inline]
-pub fn rk2_step_at<V: StateVector, E>(
-    mut f: impl FnMut(f64, &V) -> Result<V, E>,
-    x: &V,
-    h: f64,
-) -> Result<V, E> {
+pub fn rk2_step_at<V: StateVector, E>(mut f: impl Rhs<V, E>, x: &V, h: f64) -> Result<V, E> {
     let k1 = f(0.0, x)?;
     let k2 = f(h, &x.add_scaled(h, &k1))?;
     let mut out = *x;
@@ -151,25 +170,11 @@ pub fn rk2_step_at<V: StateVector, E>(
     Ok(out)
 }
 
-/// One classical RK4 step.
-#[inline]
-pub fn rk4_step<V: StateVector, E>(
-    mut f: impl FnMut(&V) -> Result<V, E>,
-    x: &V,
-    h: f64,
-) -> Result<V, E> {
-    rk4_step_at(|_, x| f(x), x, h)
-}
-
 /// One classical RK4 step of `f(τ, x)` (stages at τ = 0, h/2, h/2, h): what a simulation
 /// uses when an input moves within the step (an actuator's exact response to a held
 /// command).
 #[inline]
-pub fn rk4_step_at<V: StateVector, E>(
-    mut f: impl FnMut(f64, &V) -> Result<V, E>,
-    x: &V,
-    h: f64,
-) -> Result<V, E> {
+pub fn rk4_step_at<V: StateVector, E>(mut f: impl Rhs<V, E>, x: &V, h: f64) -> Result<V, E> {
     let k1 = f(0.0, x)?;
     let k2 = f(0.5 * h, &x.add_scaled(0.5 * h, &k1))?;
     let k3 = f(0.5 * h, &x.add_scaled(0.5 * h, &k2))?;
@@ -183,34 +188,40 @@ pub fn rk4_step_at<V: StateVector, E>(
     Ok(out)
 }
 
-// Dormand–Prince 5(4) tableau (Hairer, Nørsett & Wanner, Table 5.2).
-const A21: f64 = 1.0 / 5.0;
-const A31: f64 = 3.0 / 40.0;
-const A32: f64 = 9.0 / 40.0;
-const A41: f64 = 44.0 / 45.0;
-const A42: f64 = -56.0 / 15.0;
-const A43: f64 = 32.0 / 9.0;
-const A51: f64 = 19372.0 / 6561.0;
-const A52: f64 = -25360.0 / 2187.0;
-const A53: f64 = 64448.0 / 6561.0;
-const A54: f64 = -212.0 / 729.0;
-const A61: f64 = 9017.0 / 3168.0;
-const A62: f64 = -355.0 / 33.0;
-const A63: f64 = 46732.0 / 5247.0;
-const A64: f64 = 49.0 / 176.0;
-const A65: f64 = -5103.0 / 18656.0;
-const B1: f64 = 35.0 / 384.0;
-const B3: f64 = 500.0 / 1113.0;
-const B4: f64 = 125.0 / 192.0;
-const B5: f64 = -2187.0 / 6784.0;
-const B6: f64 = 11.0 / 84.0;
-// Error coefficients: b (5th order) minus b* (4th order).
-const E1: f64 = 71.0 / 57600.0;
-const E3: f64 = -71.0 / 16695.0;
-const E4: f64 = 71.0 / 1920.0;
-const E5: f64 = -17253.0 / 339200.0;
-const E6: f64 = 22.0 / 525.0;
-const E7: f64 = -1.0 / 40.0;
+// Dormand–Prince 5(4) tableau (Hairer, Nørsett & Wanner, Table 5.2): row `Ai` holds
+// a_i1..a_i(i-1); `B` the 5th-order weights of k1, k3..k6 (b2 = 0); `E` the error weights
+// b - b* of k1, k3..k7.
+const A2: [f64; 1] = [1.0 / 5.0];
+const A3: [f64; 2] = [3.0 / 40.0, 9.0 / 40.0];
+const A4: [f64; 3] = [44.0 / 45.0, -56.0 / 15.0, 32.0 / 9.0];
+const A5: [f64; 4] = [
+    19372.0 / 6561.0,
+    -25360.0 / 2187.0,
+    64448.0 / 6561.0,
+    -212.0 / 729.0,
+];
+const A6: [f64; 5] = [
+    9017.0 / 3168.0,
+    -355.0 / 33.0,
+    46732.0 / 5247.0,
+    49.0 / 176.0,
+    -5103.0 / 18656.0,
+];
+const B: [f64; 5] = [
+    35.0 / 384.0,
+    500.0 / 1113.0,
+    125.0 / 192.0,
+    -2187.0 / 6784.0,
+    11.0 / 84.0,
+];
+const E: [f64; 6] = [
+    71.0 / 57600.0,
+    -71.0 / 16695.0,
+    71.0 / 1920.0,
+    -17253.0 / 339200.0,
+    22.0 / 525.0,
+    -1.0 / 40.0,
+];
 
 fn combo<V: StateVector>(x: &V, h: f64, terms: &[(f64, &V)]) -> V {
     let mut out = *x;
@@ -221,60 +232,66 @@ fn combo<V: StateVector>(x: &V, h: f64, terms: &[(f64, &V)]) -> V {
     out
 }
 
-/// One Dormand–Prince step: the 5th-order solution and the scaled error norm
-/// (RMS of `err_i / (atol + rtol·max(|x_i|, |x_new_i|))`; ≤ 1 means accepted).
-#[inline]
-pub fn dopri5_step<V: StateVector, E>(
-    mut f: impl FnMut(&V) -> Result<V, E>,
-    x: &V,
-    h: f64,
-    rtol: f64,
-    atol: f64,
-) -> Result<(V, f64), E> {
-    dopri5_step_at(|_, x| f(x), x, h, rtol, atol)
-}
-
 /// [`dopri5_step`] of a time-varying right-hand side `f(τ, x)`, τ the offset into the step
 /// (the tableau's nodes c = 0, 1/5, 3/10, 4/5, 8/9, 1, 1).
 #[inline]
 pub fn dopri5_step_at<V: StateVector, E>(
-    mut f: impl FnMut(f64, &V) -> Result<V, E>,
+    mut f: impl Rhs<V, E>,
     x: &V,
     h: f64,
     rtol: f64,
     atol: f64,
 ) -> Result<(V, f64), E> {
     let k1 = f(0.0, x)?;
-    let k2 = f(h / 5.0, &combo(x, h, &[(A21, &k1)]))?;
-    let k3 = f(0.3 * h, &combo(x, h, &[(A31, &k1), (A32, &k2)]))?;
-    let k4 = f(0.8 * h, &combo(x, h, &[(A41, &k1), (A42, &k2), (A43, &k3)]))?;
+    let k2 = f(h / 5.0, &combo(x, h, &[(A2[0], &k1)]))?;
+    let k3 = f(0.3 * h, &combo(x, h, &[(A3[0], &k1), (A3[1], &k2)]))?;
+    let k4 = f(
+        0.8 * h,
+        &combo(x, h, &[(A4[0], &k1), (A4[1], &k2), (A4[2], &k3)]),
+    )?;
     let k5 = f(
         h * 8.0 / 9.0,
-        &combo(x, h, &[(A51, &k1), (A52, &k2), (A53, &k3), (A54, &k4)]),
+        &combo(
+            x,
+            h,
+            &[(A5[0], &k1), (A5[1], &k2), (A5[2], &k3), (A5[3], &k4)],
+        ),
     )?;
     let k6 = f(
         h,
         &combo(
             x,
             h,
-            &[(A61, &k1), (A62, &k2), (A63, &k3), (A64, &k4), (A65, &k5)],
+            &[
+                (A6[0], &k1),
+                (A6[1], &k2),
+                (A6[2], &k3),
+                (A6[3], &k4),
+                (A6[4], &k5),
+            ],
         ),
     )?;
     let x_new = combo(
         x,
         h,
-        &[(B1, &k1), (B3, &k3), (B4, &k4), (B5, &k5), (B6, &k6)],
+        &[
+            (B[0], &k1),
+            (B[1], &k3),
+            (B[2], &k4),
+            (B[3], &k5),
+            (B[4], &k6),
+        ],
     );
     let k7 = f(h, &x_new)?;
     let mut sum = 0.0;
     for i in 0..V::LEN {
         let err = h
-            * (E1 * k1.as_slice()[i]
-                + E3 * k3.as_slice()[i]
-                + E4 * k4.as_slice()[i]
-                + E5 * k5.as_slice()[i]
-                + E6 * k6.as_slice()[i]
-                + E7 * k7.as_slice()[i]);
+            * (E[0] * k1.as_slice()[i]
+                + E[1] * k3.as_slice()[i]
+                + E[2] * k4.as_slice()[i]
+                + E[3] * k5.as_slice()[i]
+                + E[4] * k6.as_slice()[i]
+                + E[5] * k7.as_slice()[i]);
         let scale = atol + rtol * x.as_slice()[i].abs().max(x_new.as_slice()[i].abs());
         sum += (err / scale) * (err / scale);
     }
@@ -313,24 +330,10 @@ pub enum AdaptiveError<E> {
     },
 }
 
-/// Integrate over `duration` with Dormand–Prince, landing exactly on the end, starting with
-/// step `h0` (clipped to the interval). Standard controller: safety 0.9, growth within
-/// [0.2, 5], exponent 1/5.
-pub fn rk45_integrate<V: StateVector, E>(
-    mut f: impl FnMut(&V) -> Result<V, E>,
-    x0: &V,
-    duration: f64,
-    h0: f64,
-    rtol: f64,
-    atol: f64,
-) -> Result<AdaptiveOutcome<V>, AdaptiveError<E>> {
-    rk45_integrate_at(|_, x| f(x), x0, duration, h0, rtol, atol)
-}
-
 /// [`rk45_integrate`] of a time-varying right-hand side `f(τ, x)`, τ the offset into the
 /// interval.
 pub fn rk45_integrate_at<V: StateVector, E>(
-    mut f: impl FnMut(f64, &V) -> Result<V, E>,
+    mut f: impl Rhs<V, E>,
     x0: &V,
     duration: f64,
     h0: f64,

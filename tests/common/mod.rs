@@ -7,6 +7,33 @@ use std::process::{Command, Output};
 
 use serde_json::Value;
 
+/// The documented variable names, in vector order (DESIGN.md §3).
+pub const F16_STATES: [&str; 13] = [
+    "vt_fps",
+    "alpha_rad",
+    "beta_rad",
+    "phi_rad",
+    "theta_rad",
+    "psi_rad",
+    "p_rps",
+    "q_rps",
+    "r_rps",
+    "north_ft",
+    "east_ft",
+    "alt_ft",
+    "power_pct",
+];
+pub const F16_CONTROLS: [&str; 4] = ["throttle", "elevator_deg", "aileron_deg", "rudder_deg"];
+pub const TRANSPORT_STATES: [&str; 6] = [
+    "vt_fps",
+    "alpha_rad",
+    "theta_rad",
+    "q_rps",
+    "alt_ft",
+    "range_ft",
+];
+pub const TRANSPORT_CONTROLS: [&str; 2] = ["throttle", "elevator_deg"];
+
 /// The verified reference data (a copy of the team's shared/f16/f16_model.json), parsed.
 pub fn reference() -> Value {
     let text = include_str!("../data/f16_model.json");
