@@ -7,9 +7,12 @@
 use acsim::linearize::{linearize, DEFAULT_REL_STEP, F16_PARTITIONS};
 use acsim::modes::{eigenvalues, label_from_partitions, modes, ModeName};
 use acsim::transfer::transfer_function;
-use acsim::{trim, Aircraft, ModelError, TrimOptions, TrimTarget, F16};
+use acsim::{Aircraft, ModelError, F16};
 use acsim::{Derivatives, EnvelopeLimit, VarInfo};
 use nalgebra::{Complex, DMatrix};
+
+mod common;
+use common::level_trim;
 
 /// A linear test system ẋ = A x + B u, y = C x + D u with known matrices.
 #[derive(Debug, Clone)]
@@ -121,12 +124,7 @@ fn exact_on_a_linear_system() {
 
 fn nominal() -> (F16, [f64; 13], [f64; 4]) {
     let f16 = F16::new();
-    let p = trim(
-        &f16,
-        &TrimTarget::level(502.0, 0.0),
-        &TrimOptions::default(),
-    )
-    .unwrap();
+    let p = level_trim(&f16, 502.0, 0.0);
     (f16, p.state, p.controls)
 }
 
@@ -173,12 +171,7 @@ fn partition_eigenvalues_agree_with_the_full_model() {
     ));
     let (f16, _, _) = nominal();
     for (aircraft, tol) in [(no_hx, 1e-9), (f16, 1e-6)] {
-        let p = trim(
-            &aircraft,
-            &TrimTarget::level(502.0, 0.0),
-            &TrimOptions::default(),
-        )
-        .unwrap();
+        let p = level_trim(&aircraft, 502.0, 0.0);
         nine_state_roots_match(&aircraft, &p.state, &p.controls, tol);
     }
     let (f16, x, u) = nominal();
@@ -264,12 +257,7 @@ fn modes_are_labelled_with_consistent_frequency_and_damping() {
     assert!((eng.eigenvalues[0].re + 1.0).abs() < 1e-9);
     // At xcg = 0.3 the F-16 is statically stable: two oscillatory longitudinal pairs.
     let f16s = F16::new().with_xcg(0.3).unwrap();
-    let p = trim(
-        &f16s,
-        &TrimTarget::level(502.0, 0.0),
-        &TrimOptions::default(),
-    )
-    .unwrap();
+    let p = level_trim(&f16s, 502.0, 0.0);
     let lm = linearize(&f16s, &p.state, &p.controls, DEFAULT_REL_STEP).unwrap();
     let lon = modes(&lm.partition(&F16_PARTITIONS[0]).unwrap(), "longitudinal");
     let sp = lon

@@ -24,6 +24,9 @@ use re_sdk_types::archetypes::{
     LineStrips3D, Mesh3D, Scalars, TextLog, Transform3D, ViewCoordinates,
 };
 
+mod common;
+use common::level_trim;
+
 const APP: &str = "acsim-test";
 
 /// The F-16 near its book trim (502 ft/s, α = 0.03691 rad, xcg 0.35), flown for `dur_s` with
@@ -677,14 +680,8 @@ fn a_round_earth_flight_is_drawn_from_its_outputs() {
     // Pose from the outputs: latitude/longitude relative to the first sample, height and
     // Euler angles.
     use acsim::round_earth::RoundEarth;
-    use acsim::{trim, TrimOptions, TrimTarget};
     let f16 = F16::new().with_xcg(0.3).unwrap();
-    let tp = trim(
-        &f16,
-        &TrimTarget::level(600.0, 10000.0),
-        &TrimOptions::default(),
-    )
-    .unwrap();
+    let tp = level_trim(&f16, 600.0, 10000.0);
     let re = RoundEarth::new(f16);
     let x = re.state_from_flat(&tp.state, 30.0, 20.0, 0.0).unwrap();
     let mut sim = Simulation::new(re, x, tp.controls, 0.0, SimConfig::default()).unwrap();

@@ -9,7 +9,7 @@ use acsim::{
     trim, trim_from, Aircraft, SimConfig, Simulation, Transport, TransportConfig, TrimError,
     TrimKind, TrimOptions, TrimTarget, F16,
 };
-use common::reference;
+use common::{level_trim, reference};
 
 /// `x` rounded to `digits` significant digits equals `printed`.
 fn matches_printed(x: f64, printed: f64, digits: i32) -> bool {
@@ -23,12 +23,7 @@ fn level_trim_matches_table_3_6_3_first_column() {
     let r = reference();
     let c = &r["check_cases"]["level_trim_nominal"]["case"];
     let f16 = F16::new().with_xcg(c["xcg"].as_f64().unwrap()).unwrap();
-    let p = trim(
-        &f16,
-        &TrimTarget::level(502.0, 0.0),
-        &TrimOptions::default(),
-    )
-    .unwrap();
+    let p = level_trim(&f16, 502.0, 0.0);
     assert!(p.residual <= 1e-10, "residual {}", p.residual);
     // Printed to 4 significant digits in the book.
     for (got, key) in [

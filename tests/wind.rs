@@ -4,14 +4,12 @@
 use acsim::rigid_body::idx;
 use acsim::{trim, DataError, SimConfig, Simulation, Transport, TrimOptions, TrimTarget, F16};
 
+mod common;
+use common::level_trim;
+
 fn fly(f16: F16, seconds: usize) -> [f64; 13] {
     let base = F16::new().with_xcg(0.3).unwrap();
-    let p = trim(
-        &base,
-        &TrimTarget::level(600.0, 10_000.0),
-        &TrimOptions::default(),
-    )
-    .unwrap();
+    let p = level_trim(&base, 600.0, 10_000.0);
     let mut sim = Simulation::new(f16, p.state, p.controls, 0.0, SimConfig::default()).unwrap();
     for _ in 0..seconds * 100 {
         sim.step(0.01).unwrap();
@@ -109,12 +107,7 @@ fn wind_does_not_change_the_trim_and_is_validated() {
 #[test]
 fn set_aircraft_changes_the_wind_between_steps() {
     let f16 = F16::new().with_xcg(0.3).unwrap();
-    let p = trim(
-        &f16,
-        &TrimTarget::level(600.0, 10_000.0),
-        &TrimOptions::default(),
-    )
-    .unwrap();
+    let p = level_trim(&f16, 600.0, 10_000.0);
     let mut sim =
         Simulation::new(f16.clone(), p.state, p.controls, 0.0, SimConfig::default()).unwrap();
     sim.step(1.0).unwrap();

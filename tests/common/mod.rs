@@ -5,7 +5,18 @@
 use std::path::PathBuf;
 use std::process::{Command, Output};
 
+use acsim::{trim, Trim, TrimOptions, TrimPoint, TrimTarget};
 use serde_json::Value;
+
+/// `aircraft` trimmed wings level at `vt_fps` and `alt_ft` with the default solver options.
+pub fn level_trim<A: Trim>(aircraft: &A, vt_fps: f64, alt_ft: f64) -> TrimPoint<A> {
+    trim(
+        aircraft,
+        &TrimTarget::level(vt_fps, alt_ft),
+        &TrimOptions::default(),
+    )
+    .expect("level trim")
+}
 
 /// The documented variable names, in vector order (DESIGN.md §3).
 pub const F16_STATES: [&str; 13] = [
