@@ -3,19 +3,9 @@
 
 mod common;
 
-use std::process::Output;
-
-use common::{acsim, fails_with, floats, reference, rel_err, F16_CONTROLS, F16_STATES};
-use serde_json::Value;
-
-fn json_of(out: &Output) -> Value {
-    assert!(
-        out.status.success(),
-        "stderr: {}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-    serde_json::from_slice(&out.stdout).expect("stdout is one JSON object")
-}
+use common::{
+    acsim, fails_with, floats, json_of, reference, rel_err, succeeds, F16_CONTROLS, F16_STATES,
+};
 
 const CHECK_STATE: &str = "500,0.5,-0.2,-1,1,-1,0.7,-0.8,0.9,1000,900,10000,90";
 
@@ -217,12 +207,7 @@ fn trim_json_has_the_contract_fields_and_the_book_values() {
 
 #[test]
 fn trim_sweep_prints_a_power_curve() {
-    let out = acsim(&["trim", "--sweep-vt-fps", "130:800:10", "--csv"]);
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
+    let out = succeeds(&["trim", "--sweep-vt-fps", "130:800:10", "--csv"]);
     let text = String::from_utf8(out.stdout).unwrap();
     let mut lines = text.lines();
     let header: Vec<&str> = lines.next().unwrap().split(',').collect();

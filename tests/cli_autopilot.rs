@@ -4,7 +4,7 @@
 
 mod common;
 
-use common::acsim;
+use common::{acsim, csv_table, succeeds};
 use std::path::PathBuf;
 
 fn scratch(name: &str) -> PathBuf {
@@ -16,26 +16,16 @@ fn the_demo_commands_are_flown_to_their_targets() {
     let root = PathBuf::from(env!("CARGO_MANIFEST_DIR"));
     let commands = root.join("demo/autopilot_commands.csv");
     let csv = scratch("ap.csv");
-    let out = acsim(&[
+    succeeds(&[
         "autopilot",
         "--commands",
         commands.to_str().unwrap(),
         "--out",
         csv.to_str().unwrap(),
     ]);
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-    let text = std::fs::read_to_string(&csv).unwrap();
-    let mut lines = text.lines();
-    let header: Vec<&str> = lines.next().unwrap().split(',').collect();
-    let rows: Vec<Vec<f64>> = lines
-        .map(|l| l.split(',').map(|c| c.parse().unwrap()).collect())
-        .collect();
+    let (header, rows) = csv_table(&std::fs::read_to_string(&csv).unwrap());
     assert_eq!(rows.len(), 8001, "160 s at 50 Hz plus the start");
-    let col = |n: &str| header.iter().position(|h| *h == n).unwrap();
+    let col = |n: &str| common::col(&header, n);
     let last = rows.last().unwrap();
     // Settled on every command (docs/autopilot.md bands: ±20 ft, ±1°, ±2 ft/s).
     assert!((last[col("alt_ft")] - 12_000.0).abs() < 20.0);

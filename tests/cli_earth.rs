@@ -3,7 +3,7 @@
 
 mod common;
 
-use common::acsim;
+use common::{acsim, col, csv_table, succeeds};
 use std::path::PathBuf;
 
 fn scratch(name: &str) -> PathBuf {
@@ -28,26 +28,8 @@ fn fly(name: &str, extra: &[&str]) -> (Vec<String>, Vec<Vec<f64>>) {
         csv.to_str().unwrap(),
     ];
     args.extend_from_slice(extra);
-    let out = acsim(&args);
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-    let text = std::fs::read_to_string(&csv).unwrap();
-    let mut lines = text.lines();
-    let header = lines.next().unwrap().split(',').map(String::from).collect();
-    let rows = lines
-        .map(|l| l.split(',').map(|c| c.parse().unwrap()).collect())
-        .collect();
-    (header, rows)
-}
-
-fn col(header: &[String], name: &str) -> usize {
-    header
-        .iter()
-        .position(|h| h == name)
-        .unwrap_or_else(|| panic!("no column {name}"))
+    succeeds(&args);
+    csv_table(&std::fs::read_to_string(&csv).unwrap())
 }
 
 #[test]

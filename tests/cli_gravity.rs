@@ -3,18 +3,19 @@
 
 mod common;
 
-use common::acsim;
+use common::{acsim, json_of};
 
 use serde_json::Value;
 
 fn gravity_json(lat: &str, alt: &str) -> Value {
-    let out = acsim(&["gravity", "--lat-deg", lat, "--alt-ft", alt, "--json"]);
-    assert!(
-        out.status.success(),
-        "stderr: {}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-    serde_json::from_slice(&out.stdout).expect("stdout is one JSON object")
+    json_of(&acsim(&[
+        "gravity",
+        "--lat-deg",
+        lat,
+        "--alt-ft",
+        alt,
+        "--json",
+    ]))
 }
 
 const M_PER_FT: f64 = 0.3048;

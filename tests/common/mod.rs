@@ -73,6 +73,50 @@ pub fn acsim(args: &[&str]) -> Output {
         .expect("run acsim")
 }
 
+/// Run `acsim` with `args` and check it succeeded (the failure shows its stderr).
+pub fn succeeds(args: &[&str]) -> Output {
+    let out = acsim(args);
+    assert!(
+        out.status.success(),
+        "acsim {args:?}: stderr {}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    out
+}
+
+/// Check `out` succeeded and parse its stdout as one JSON object.
+pub fn json_of(out: &Output) -> Value {
+    assert!(
+        out.status.success(),
+        "stderr: {}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    serde_json::from_slice(&out.stdout).expect("stdout is one JSON object")
+}
+
+/// A numeric CSV with a header line: the column names and the rows.
+pub fn csv_table(text: &str) -> (Vec<String>, Vec<Vec<f64>>) {
+    let mut lines = text.lines();
+    let header = lines
+        .next()
+        .expect("a header line")
+        .split(',')
+        .map(String::from)
+        .collect();
+    let rows = lines
+        .map(|l| l.split(',').map(|c| c.parse().expect("a number")).collect())
+        .collect();
+    (header, rows)
+}
+
+/// The index of column `name` in `header`.
+pub fn col(header: &[String], name: &str) -> usize {
+    header
+        .iter()
+        .position(|h| h == name)
+        .unwrap_or_else(|| panic!("no column {name}"))
+}
+
 /// A scratch file `name` in a directory of this test process, tagged `tag`.
 pub fn scratch(tag: &str, name: &str) -> PathBuf {
     let d = std::env::temp_dir().join(format!("acsim-{tag}-{}", std::process::id()));
