@@ -268,6 +268,24 @@ fn each_defect_is_its_own_typed_error_naming_the_table_and_problem() {
             &["alpha_deg"],
         ),
         case(
+            "a servo without bandwidth is rejected, named",
+            mutate("actuators.aileron_deg", "bandwidth_rps = 20.2", "bandwidth_rps = 0.0"),
+            Want::InvalidConstant("actuators.aileron_deg.tau_s"),
+            &["actuators.aileron_deg"],
+        ),
+        case(
+            "inverted servo limits are rejected, named",
+            mutate("actuators.rudder_deg", "[-30.0, 30.0]", "[30.0, -30.0]"),
+            Want::InvalidConstant("actuators.rudder_deg.min"),
+            &["actuators.rudder_deg"],
+        ),
+        case(
+            "a servo on an unknown control is a parse error naming it",
+            format!("{EMBEDDED_F16_TOML}\n[actuators.flaps_deg]\nbandwidth_rps = 1.0\nrate_limit_dps = 1.0\nlimits_deg = [0.0, 1.0]\n"),
+            Want::Parse,
+            &["flaps_deg", "elevator_deg"],
+        ),
+        case(
             "a correction beyond its table is rejected",
             mutate("[corrections.nasa_damping]", "index = 11", "index = 12"),
             Want::Shape("cyp", &[]),
@@ -308,6 +326,37 @@ fn garbage_is_a_parse_error() {
     ] {
         check(&case("garbage", text.to_string(), Want::Parse, &["parse"]));
     }
+}
+
+/// The servos come from the file: `--aircraft-file` can change them, and a file without
+/// `[actuators]` has none (asking to fly them is then a typed error, `FlightError::NoActuators`).
+#[test]
+fn the_servos_are_the_files() {
+    use acsim::Aircraft;
+    let faster = mutate(
+        "actuators.rudder_deg",
+        "rate_limit_dps = 120.0",
+        "rate_limit_dps = 150.0",
+    );
+    let f16 = acsim::F16::from_data(std::sync::Arc::new(
+        F16Data::from_toml_str(&faster).unwrap(),
+    ));
+    let rudder = f16.default_actuators()[3].unwrap();
+    assert_eq!(rudder.rate_limit_per_s, 150.0);
+    assert_eq!(rudder.tau_s, 1.0 / 20.2);
+    let none = remove_section("actuators.elevator_deg");
+    let none = F16Data::from_toml_str(&none).unwrap();
+    assert_eq!(none.actuators[1], None, "no elevator servo");
+    assert!(none.actuators[2].is_some());
+    let mut text = EMBEDDED_F16_TOML.to_string();
+    for c in ["elevator_deg", "aileron_deg", "rudder_deg"] {
+        let start = text.find(&format!("\n[actuators.{c}]")).unwrap();
+        let end = text[start + 1..]
+            .find("\n[")
+            .map_or(text.len(), |e| start + 1 + e);
+        text.replace_range(start..end, "");
+    }
+    assert!(F16Data::from_toml_str(&text).unwrap().actuators.is_empty());
 }
 
 #[test]

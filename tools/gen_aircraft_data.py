@@ -125,6 +125,19 @@ def f16(d):
         f"rudder_deg = {arr(lim['RDR_deg'])}",
         "",
     ]
+    lines += [
+        "# Surface servos (Sec. 4.5): first-order lags 20.2/(s + 20.2) with the surfaces' rate",
+        "# limits and deflection limits (the envelope's), in control order after the throttle, which",
+        "# has no servo (the engine's lag is a state of the model). Flown when actuators are asked for.",
+    ]
+    for key, rate, jkey in [("elevator_deg", 60.0, "EL_deg"), ("aileron_deg", 80.0, "AIL_deg"), ("rudder_deg", 120.0, "RDR_deg")]:
+        lines += [
+            f"[actuators.{key}]",
+            "bandwidth_rps = 20.2",
+            f"rate_limit_dps = {num(rate)}",
+            f"limits_deg = {arr(lim[jkey])}",
+            "",
+        ]
     for key, jkey, rname, cname, desc in AERO:
         t = d["tables"][jkey]
         lines.append(f"[tables.{key}]")

@@ -44,6 +44,12 @@ mod tests {
     use super::*;
 
     #[test]
+    fn the_embedded_file_carries_the_book_servos() {
+        use crate::aircraft::f16_model::data::F16Data;
+        assert_eq!(F16Data::embedded().actuators, f16_actuators());
+    }
+
+    #[test]
     fn small_steps_follow_the_exponential_and_large_ones_ramp_first() {
         let a = F16_ELEVATOR;
         // 1° step: below the knee (60 · 0.0495 = 2.97°): pure exponential.

@@ -8,6 +8,7 @@ use serde::Deserialize;
 
 use crate::error::DataError;
 use crate::math::table::{table_error, Axis, Table};
+use crate::model::actuator::Actuator;
 
 /// The embedded data file: the book's tables and constants, with provenance comments.
 pub const EMBEDDED_F16_TOML: &str = include_str!("../../../data/f16.toml");
@@ -121,6 +122,15 @@ struct FileCorrections {
     nasa_damping: Vec<FileCorrection>,
 }
 
+/// One surface servo: the lag `bandwidth/(s + bandwidth)` with rate and position limits.
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct FileActuator {
+    bandwidth_rps: f64,
+    rate_limit_dps: f64,
+    limits_deg: [f64; 2],
+}
+
 #[derive(Debug, Deserialize)]
 #[serde(deny_unknown_fields)]
 struct F16File {
@@ -132,6 +142,8 @@ struct F16File {
     tables: BTreeMap<String, FileTable>,
     #[serde(default)]
     corrections: FileCorrections,
+    #[serde(default)]
+    actuators: BTreeMap<String, FileActuator>,
 }
 
 // ----- validated data -----
@@ -225,7 +237,14 @@ pub struct F16Data {
     /// Maximum thrust (Mach, altitude), lbf.
     pub thrust_max: Table,
     corrections: Vec<(usize, usize, f64)>,
+    /// The surface servos in control order (throttle, elevator, aileron, rudder; `None`:
+    /// no servo on that channel, the throttle never has one), from the file's `[actuators]`;
+    /// empty when the file has none.
+    pub actuators: Vec<Option<Actuator>>,
 }
+
+/// The controls that can have a servo, in control order after the throttle.
+pub const SERVO_CONTROLS: [&str; 3] = ["elevator_deg", "aileron_deg", "rudder_deg"];
 
 /// Keys of the nine damping tables, in the book's `DAMP` order D(1)..D(9).
 pub const DAMPING_NAMES: [&str; 9] = [
@@ -549,5 +568,48 @@ fn build(f: F16File) -> Result<F16Data, DataError> {
         thrust_mil,
         thrust_max,
         corrections,
+        actuators: servos(f.actuators)?,
     })
+}
+
+/// The `[actuators]` section in control order (Sec. 4.5's servos: τ = 1/bandwidth).
+fn servos(mut file: BTreeMap<String, FileActuator>) -> Result<Vec<Option<Actuator>>, DataError> {
+    if file.is_empty() {
+        return Ok(Vec::new());
+    }
+    let mut out = vec![None];
+    for control in SERVO_CONTROLS {
+        let Some(a) = file.remove(control) else {
+            out.push(None);
+            continue;
+        };
+        let named = |e: DataError| match e {
+            DataError::InvalidConstant {
+                name,
+                value,
+                problem,
+            } => DataError::InvalidConstant {
+                name: format!("actuators.{control}.{name}"),
+                value,
+                problem,
+            },
+            other => other,
+        };
+        let bw = finite(
+            &format!("actuators.{control}.bandwidth_rps"),
+            a.bandwidth_rps,
+        )?;
+        let servo = Actuator::new(1.0 / bw, a.rate_limit_dps, a.limits_deg[0], a.limits_deg[1])
+            .map_err(named)?;
+        out.push(Some(servo));
+    }
+    if let Some(extra) = file.keys().next() {
+        return Err(DataError::Parse {
+            message: format!(
+                "actuators: unknown control `{extra}` (expected {})",
+                SERVO_CONTROLS.join(", ")
+            ),
+        });
+    }
+    Ok(out)
 }

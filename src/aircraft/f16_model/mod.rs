@@ -432,9 +432,10 @@ impl Airframe for F16 {
         self.gusty = !gust.is_zero();
         Ok(())
     }
-    /// The book's surface servos ([`actuators::f16_actuators`]).
+    /// The aircraft file's surface servos (`[actuators]`; the embedded file's are the book's,
+    /// [`actuators::f16_actuators`]).
     fn default_actuators(&self) -> Vec<Option<Actuator>> {
-        actuators::f16_actuators()
+        self.data().actuators.clone()
     }
     fn air_envelope(&self) -> &[EnvelopeLimit] {
         &self.envelope
