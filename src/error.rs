@@ -5,7 +5,8 @@
 
 use thiserror::Error;
 
-/// A problem with aircraft data (an embedded data set or a user's aircraft file).
+/// A problem with aircraft data (an embedded data set or a user's aircraft file), or with a
+/// value given at run time ([`DataError::InvalidInput`]).
 #[derive(Debug, Error, Clone, PartialEq)]
 #[non_exhaustive]
 pub enum DataError {
@@ -59,6 +60,17 @@ pub enum DataError {
     #[error("aircraft data: `{name}` = {value} is invalid: {problem}")]
     InvalidConstant {
         /// The constant's name.
+        name: String,
+        /// Its value.
+        value: f64,
+        /// Why it is rejected.
+        problem: String,
+    },
+    /// A value given at run time (c.g., wind, gust, start position, pilot station) is
+    /// outside its range or not finite: the caller's input, not the aircraft data.
+    #[error("`{name}` = {value} is invalid: {problem}")]
+    InvalidInput {
+        /// The input's name (`xcg`, `wind_north_fps`, `lat_deg`, ...).
         name: String,
         /// Its value.
         value: f64,
@@ -245,4 +257,15 @@ pub enum TurbulenceError {
         /// What is wrong.
         problem: &'static str,
     },
+}
+
+impl DataError {
+    /// [`DataError::InvalidInput`] for the run-time input `name`.
+    pub fn input(name: &str, value: f64, problem: impl Into<String>) -> DataError {
+        DataError::InvalidInput {
+            name: name.into(),
+            value,
+            problem: problem.into(),
+        }
+    }
 }

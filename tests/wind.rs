@@ -83,7 +83,7 @@ fn wind_does_not_change_the_trim_and_is_validated() {
     assert_eq!(calm.controls, windy.controls);
     assert!(matches!(
         F16::new().with_wind_ned_fps([0.0, f64::NAN, 0.0]),
-        Err(DataError::NonFinite { .. })
+        Err(DataError::InvalidInput { ref name, .. }) if name == "wind_east_fps"
     ));
     // The transport: the north component adds to the range rate.
     let tr = Transport::new()

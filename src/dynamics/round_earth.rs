@@ -236,18 +236,16 @@ impl<A: Airframe> RoundEarth<A> {
             ("earth_angle_rad", earth_angle_rad, 1e12),
         ] {
             if !(v.is_finite() && v.abs() <= lim) {
-                return Err(DataError::InvalidConstant {
-                    name: name.into(),
-                    value: v,
-                    problem: format!("must be finite with magnitude at most {lim}"),
-                });
+                let problem = format!("must be finite with magnitude at most {lim}");
+                return Err(DataError::input(name, v, problem));
             }
         }
         if let Some(i) = x.iter().position(|v| !v.is_finite()) {
-            return Err(DataError::NonFinite {
-                location: format!("state[{i}]"),
-                value: x[i],
-            });
+            return Err(DataError::input(
+                &format!("state[{i}]"),
+                x[i],
+                "must be finite",
+            ));
         }
         let (lat, lon) = (lat_deg.to_radians(), lon_deg.to_radians());
         let h = x[f::ALT];

@@ -179,10 +179,10 @@ pub(crate) fn check_xcg(xcg: f64) -> Result<f64, crate::error::DataError> {
     if xcg.is_finite() && (0.0..=1.0).contains(&xcg) {
         Ok(xcg)
     } else {
-        Err(crate::error::DataError::InvalidConstant {
-            name: "xcg".into(),
-            value: xcg,
-            problem: "must be a finite fraction of the mean chord in [0, 1]".into(),
-        })
+        Err(crate::error::DataError::input(
+            "xcg",
+            xcg,
+            "must be a finite fraction of the mean chord in [0, 1]",
+        ))
     }
 }

@@ -205,10 +205,8 @@ impl F16 {
     /// position `r_ft` from the c.g. (each component finite).
     pub fn with_pilot_station_ft(mut self, r_ft: [f64; 3]) -> Result<F16, DataError> {
         if let Some(i) = r_ft.iter().position(|v| !v.is_finite()) {
-            return Err(DataError::NonFinite {
-                location: ["pilot_x_ft", "pilot_y_ft", "pilot_z_ft"][i].to_string(),
-                value: r_ft[i],
-            });
+            let name = ["pilot_x_ft", "pilot_y_ft", "pilot_z_ft"][i];
+            return Err(DataError::input(name, r_ft[i], "must be finite"));
         }
         self.pilot_station_ft = r_ft;
         Ok(self)
