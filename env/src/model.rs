@@ -367,8 +367,12 @@ impl PyTrajectory {
     }
     /// Column names in CSV order: `t_s`, states, controls, outputs.
     #[getter]
-    fn column_names(&self) -> Vec<&'static str> {
-        self.inner.column_names()
+    fn column_names(&self) -> Vec<String> {
+        self.inner
+            .column_names()
+            .into_iter()
+            .map(String::from)
+            .collect()
     }
     /// One column by name.
     fn column<'py>(&self, py: Python<'py>, name: &str) -> Result<Bound<'py, PyArray1<f64>>> {

@@ -31,7 +31,7 @@ pub struct Trajectory {
     pub outputs: Vec<f64>,
     /// Surface-position columns (`surface_<control>`), present when the simulation flies
     /// with actuators: what the aircraft saw, while `controls` holds the commands.
-    pub surface_names: Vec<&'static str>,
+    pub surface_names: Vec<String>,
     /// Surface positions, `len() × surface_names.len()`.
     pub surfaces: Vec<f64>,
     /// Events of the flight.
@@ -82,7 +82,7 @@ impl Trajectory {
                 self.surface_names = self
                     .control_info
                     .iter()
-                    .map(|v| surface_name(v.name))
+                    .map(|v| format!("surface_{}", v.name))
                     .collect();
             }
             self.surfaces.extend_from_slice(sim.surfaces().as_slice());
@@ -119,12 +119,12 @@ impl Trajectory {
 
     /// All column names in CSV order: `t_s`, states, controls, outputs, then the surface
     /// positions when flown with actuators.
-    pub fn column_names(&self) -> Vec<&'static str> {
+    pub fn column_names(&self) -> Vec<&str> {
         std::iter::once("t_s")
             .chain(self.state_info.iter().map(|v| v.name))
             .chain(self.control_info.iter().map(|v| v.name))
             .chain(self.output_info.iter().map(|v| v.name))
-            .chain(self.surface_names.iter().copied())
+            .chain(self.surface_names.iter().map(String::as_str))
             .collect()
     }
 
@@ -171,18 +171,4 @@ impl Trajectory {
         }
         Ok(())
     }
-}
-
-/// `surface_<control>`, interned: column names are `&'static str` like the variable tables'.
-fn surface_name(control: &'static str) -> &'static str {
-    use std::collections::HashMap;
-    use std::sync::{Mutex, OnceLock};
-    static NAMES: OnceLock<Mutex<HashMap<&'static str, &'static str>>> = OnceLock::new();
-    let mut names = NAMES
-        .get_or_init(|| Mutex::new(HashMap::new()))
-        .lock()
-        .unwrap_or_else(|e| e.into_inner());
-    names
-        .entry(control)
-        .or_insert_with(|| Box::leak(format!("surface_{control}").into_boxed_str()))
 }
