@@ -1,4 +1,5 @@
-//! Control schedules: a CSV of time and control values, applied with a zero-order hold.
+//! Schedules: a CSV of time and values ([`TimeTable`]), the control schedule applied with a
+//! zero-order hold ([`ControlSchedule`]); the autopilot's command schedule reads the same form.
 //!
 //! Format: a header `t_s,<control names...>` naming any subset of the aircraft's controls
 //! (columns not named keep their base value), then rows with strictly increasing times.
@@ -10,29 +11,39 @@ use crate::model::aircraft::VarInfo;
 
 /// A malformed schedule file.
 #[derive(Debug, Error, Clone, PartialEq)]
-#[error("control schedule, line {line}: {message}")]
+#[error("{what}, line {line}: {message}")]
 pub struct ScheduleError {
+    /// Which kind of schedule (`control schedule`, `command schedule`).
+    pub what: &'static str,
     /// 1-based line number.
     pub line: usize,
     /// What is wrong.
     pub message: String,
 }
 
-/// A parsed schedule.
+/// A CSV of rows in time, the common form of every schedule: a header `t_s,<names...>`,
+/// then rows of finite numbers with strictly increasing times. Lines starting with `#` and
+/// blank lines are ignored.
 #[derive(Debug, Clone, PartialEq)]
-pub struct ControlSchedule {
-    /// Control index of each value column.
-    columns: Vec<usize>,
+pub struct TimeTable {
+    /// The value columns' names (after `t_s`).
+    pub names: Vec<String>,
+    /// Line of the header (1-based), for errors about the columns.
+    pub header_line: usize,
     /// Row times, s, strictly increasing.
-    times_s: Vec<f64>,
-    /// Row values, `times_s.len() × columns.len()`.
-    values: Vec<f64>,
+    pub times_s: Vec<f64>,
+    /// Row values, `times_s.len() × names.len()`.
+    pub values: Vec<f64>,
 }
 
-impl ControlSchedule {
-    /// Parse schedule text for an aircraft with controls `info`.
-    pub fn parse_csv(text: &str, info: &[VarInfo]) -> Result<ControlSchedule, ScheduleError> {
-        let err = |line: usize, message: String| ScheduleError { line, message };
+impl TimeTable {
+    /// Parse `text`; errors are labelled `what` (e.g. `control schedule`) with the line.
+    pub fn parse_csv(text: &str, what: &'static str) -> Result<TimeTable, ScheduleError> {
+        let err = |line: usize, message: String| ScheduleError {
+            what,
+            line,
+            message,
+        };
         let mut lines = text
             .lines()
             .enumerate()
@@ -40,27 +51,13 @@ impl ControlSchedule {
             .filter(|(_, l)| !l.is_empty() && !l.starts_with('#'));
         let (hline, header) = lines
             .next()
-            .ok_or_else(|| err(1, "empty file: expected a header `t_s,<controls>`".into()))?;
+            .ok_or_else(|| err(1, "empty file: expected a header `t_s,<columns>`".into()))?;
         let names: Vec<&str> = header.split(',').map(str::trim).collect();
         if names[0] != "t_s" {
             return Err(err(
                 hline,
-                format!("first column must be `t_s`, found `{}`", names[0]),
+                format!("header: first column must be `t_s`, found `{}`", names[0]),
             ));
-        }
-        let mut columns = Vec::new();
-        for n in &names[1..] {
-            let i = info.iter().position(|v| v.name == *n).ok_or_else(|| {
-                let known: Vec<_> = info.iter().map(|v| v.name).collect();
-                err(
-                    hline,
-                    format!("unknown control `{n}` (known: {})", known.join(", ")),
-                )
-            })?;
-            if columns.contains(&i) {
-                return Err(err(hline, format!("control `{n}` appears twice")));
-            }
-            columns.push(i);
         }
         let mut times_s = Vec::new();
         let mut values = Vec::new();
@@ -103,43 +100,82 @@ impl ControlSchedule {
         if times_s.is_empty() {
             return Err(err(hline, "no rows after the header".into()));
         }
-        Ok(ControlSchedule {
-            columns,
+        Ok(TimeTable {
+            names: names[1..].iter().map(|n| n.to_string()).collect(),
+            header_line: hline,
             times_s,
             values,
         })
     }
 
-    /// Controls at `t_s`: `base` overridden by the last row with time ≤ `t_s` (zero-order
-    /// hold); before the first row, `base` unchanged.
-    pub fn apply(&self, t_s: f64, base: &mut [f64]) {
+    /// The values of the last row with time ≤ `t_s` (the row in force under a zero-order
+    /// hold), or `None` before the first row.
+    pub fn row_at(&self, t_s: f64) -> Option<&[f64]> {
         let rows = self.times_s.partition_point(|t| *t <= t_s);
-        if rows == 0 {
-            return;
-        }
-        let n = self.columns.len();
-        let row = &self.values[(rows - 1) * n..rows * n];
-        for (c, v) in self.columns.iter().zip(row) {
-            base[*c] = *v;
-        }
+        let n = self.names.len();
+        (rows > 0).then(|| &self.values[(rows - 1) * n..rows * n])
+    }
+
+    /// Row `k`'s values.
+    pub fn row(&self, k: usize) -> &[f64] {
+        let n = self.names.len();
+        &self.values[k * n..(k + 1) * n]
     }
 }
 
+/// A parsed control schedule: a [`TimeTable`] whose columns name any subset of the
+/// aircraft's controls (columns not named keep their base value).
+#[derive(Debug, Clone, PartialEq)]
+pub struct ControlSchedule {
+    /// Control index of each value column.
+    columns: Vec<usize>,
+    /// The rows.
+    table: TimeTable,
+}
+
 impl ControlSchedule {
+    /// Parse schedule text for an aircraft with controls `info`.
+    pub fn parse_csv(text: &str, info: &[VarInfo]) -> Result<ControlSchedule, ScheduleError> {
+        let table = TimeTable::parse_csv(text, "control schedule")?;
+        let err = |message: String| ScheduleError {
+            what: "control schedule",
+            line: table.header_line,
+            message,
+        };
+        let mut columns = Vec::new();
+        for n in &table.names {
+            let i = info.iter().position(|v| v.name == *n).ok_or_else(|| {
+                let known: Vec<_> = info.iter().map(|v| v.name).collect();
+                err(format!(
+                    "unknown control `{n}` (known: {})",
+                    known.join(", ")
+                ))
+            })?;
+            if columns.contains(&i) {
+                return Err(err(format!("control `{n}` appears twice")));
+            }
+            columns.push(i);
+        }
+        Ok(ControlSchedule { columns, table })
+    }
+
+    /// Controls at `t_s`: `base` overridden by the last row with time ≤ `t_s` (zero-order
+    /// hold); before the first row, `base` unchanged.
+    pub fn apply(&self, t_s: f64, base: &mut [f64]) {
+        if let Some(row) = self.table.row_at(t_s) {
+            for (c, v) in self.columns.iter().zip(row) {
+                base[*c] = *v;
+            }
+        }
+    }
+
     /// Controls at `t_s` for a schedule of increments: `base` plus the last row with time ≤
     /// `t_s` (zero-order hold); before the first row, `base` unchanged.
     pub fn apply_relative(&self, t_s: f64, base: &mut [f64]) {
-        let rows = self.times_s.partition_point(|t| *t <= t_s);
-        if rows == 0 {
-            return;
-        }
-        let n = self.columns.len();
-        for (c, v) in self
-            .columns
-            .iter()
-            .zip(&self.values[(rows - 1) * n..rows * n])
-        {
-            base[*c] += *v;
+        if let Some(row) = self.table.row_at(t_s) {
+            for (c, v) in self.columns.iter().zip(row) {
+                base[*c] += *v;
+            }
         }
     }
 }

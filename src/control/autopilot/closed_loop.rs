@@ -19,10 +19,11 @@
 use thiserror::Error;
 
 use super::{Autopilot, AutopilotInputs, AutopilotOutputs, AutopilotState};
-use crate::aircraft::f16_model::actuators::f16_actuators;
 use crate::aircraft::f16_model::{out, F16Controls, F16State, F16};
 use crate::control::ControlError;
 use crate::error::{ModelError, SimError};
+use crate::model::aircraft::Aircraft;
+use crate::sim::schedule::{ScheduleError, TimeTable};
 use crate::sim::simulation::{SimConfig, Simulation};
 
 /// The pilot's commands to the autopilot.
@@ -101,8 +102,8 @@ pub enum ClosedLoopError {
     #[error("duration_s = {0} must be finite and non-negative")]
     Duration(f64),
     /// A malformed command schedule.
-    #[error("command schedule: {0}")]
-    Commands(String),
+    #[error(transparent)]
+    Commands(#[from] ScheduleError),
 }
 
 /// The header of a command-schedule CSV ([`CommandSchedule::parse_csv`]).
@@ -113,46 +114,41 @@ impl CommandSchedule {
     /// comments); the first row, at t = 0, holds the initial commands, each later row is in
     /// force from its time on.
     pub fn parse_csv(text: &str) -> Result<CommandSchedule, ClosedLoopError> {
-        let bad = |m: String| ClosedLoopError::Commands(m);
-        let mut lines = text
-            .lines()
-            .map(str::trim)
-            .filter(|l| !l.is_empty() && !l.starts_with('#'));
-        let header = lines.next().ok_or_else(|| bad("empty".into()))?;
-        if header.replace(' ', "") != COMMANDS_HEADER {
-            return Err(bad(format!(
-                "header `{header}`: expected {COMMANDS_HEADER}"
-            )));
+        const WHAT: &str = "command schedule";
+        let t = TimeTable::parse_csv(text, WHAT)?;
+        let err = |line: usize, message: String| ScheduleError {
+            what: WHAT,
+            line,
+            message,
+        };
+        let expected = &COMMANDS_HEADER.split(',').collect::<Vec<_>>()[1..];
+        if t.names != expected {
+            return Err(err(
+                t.header_line,
+                format!(
+                    "header `t_s,{}`: expected {COMMANDS_HEADER}",
+                    t.names.join(",")
+                ),
+            )
+            .into());
         }
-        let mut rows: Vec<(f64, Commands)> = Vec::new();
-        for (i, l) in lines.enumerate() {
-            let v: Vec<f64> = l
-                .split(',')
-                .map(|x| x.trim().parse::<f64>())
-                .collect::<Result<_, _>>()
-                .map_err(|err| bad(format!("row {}: {err}", i + 1)))?;
-            if v.len() != 4 || v.iter().any(|x| !x.is_finite()) {
-                return Err(bad(format!("row {}: need 4 finite numbers", i + 1)));
+        if t.times_s[0] != 0.0 {
+            return Err(err(t.header_line + 1, "the first row must be at t_s = 0".into()).into());
+        }
+        let commands = |k: usize| {
+            let v = t.row(k);
+            Commands {
+                alt_cmd_ft: v[0],
+                heading_cmd_deg: v[1],
+                vt_cmd_fps: v[2],
             }
-            if rows.last().is_some_and(|(t, _)| v[0] <= *t) {
-                return Err(bad(format!("row {}: times must increase", i + 1)));
-            }
-            rows.push((
-                v[0],
-                Commands {
-                    alt_cmd_ft: v[1],
-                    heading_cmd_deg: v[2],
-                    vt_cmd_fps: v[3],
-                },
-            ));
-        }
-        match rows.first() {
-            Some((t, c)) if *t == 0.0 => Ok(CommandSchedule {
-                initial: *c,
-                changes: rows[1..].to_vec(),
-            }),
-            _ => Err(bad("the first row must be at t_s = 0".into())),
-        }
+        };
+        Ok(CommandSchedule {
+            initial: commands(0),
+            changes: (1..t.times_s.len())
+                .map(|k| (t.times_s[k], commands(k)))
+                .collect(),
+        })
     }
 }
 
@@ -203,7 +199,8 @@ impl ClosedLoop {
             self.config,
         )?;
         if self.actuators {
-            sim.set_actuators(f16_actuators())?;
+            let servos = sim.aircraft().default_actuators();
+            sim.set_actuators(servos)?;
         }
         let n = (duration_s / dt).round() as usize;
         let mut s = AutopilotState::default();
