@@ -152,8 +152,10 @@ pub struct Started<A: Aircraft> {
 pub trait FlightVisitor<A: Aircraft> {
     /// What the face makes of the flight.
     type Output;
-    /// Take the set-up simulation (`started` tells how it started).
-    fn visit<B: Aircraft>(self, sim: Simulation<B>, started: &Started<A>) -> Self::Output;
+    /// Take the set-up simulation (`started` tells how it started). `B` is `'static` (the
+    /// aircraft is plain data), so a face may recover its concrete type (`core::any::Any`).
+    fn visit<B: Aircraft + 'static>(self, sim: Simulation<B>, started: &Started<A>)
+        -> Self::Output;
 }
 
 /// An aircraft [`fly`] can set up: it knows which equations of motion it flies.

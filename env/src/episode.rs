@@ -12,13 +12,14 @@
 
 use core::f64::consts::{FRAC_PI_2, PI};
 
-use acsim::actuator::f16_actuators;
 use acsim::f16_model::{ctrl, POWER};
+use acsim::flight::{equip, fly, FlightError, FlightSpec, FlightVisitor, Start, Started};
 use acsim::rigid_body::idx;
-use acsim::turbulence::{Dryden, Severity};
+use acsim::trim::TrimPoint;
+use acsim::turbulence::Severity;
 use acsim::{
-    trim, Aircraft, EnvelopePolicy, Integrator, SimConfig, SimError, Simulation, StepStatus,
-    TrimOptions, TrimTarget, VarKind, F16,
+    Aircraft, EnvelopePolicy, Integrator, SimConfig, SimError, Simulation, StepStatus, TrimOptions,
+    TrimTarget, VarKind, F16,
 };
 
 use crate::config::{
@@ -100,7 +101,9 @@ pub struct Task {
     def: &'static dyn TaskDef,
     config: TaskConfig,
     aircraft: F16,
-    sim_config: SimConfig,
+    /// How every episode flies (the core's one flight setup): the trim, the equations, the
+    /// actuators and the simulation settings; a reset adds its wind and turbulence.
+    spec: FlightSpec,
     dt_s: f64,
     trim_state: [f64; N_STATES],
     trim_controls: [f64; N_CONTROLS],
@@ -163,11 +166,21 @@ impl Task {
                 value: config.xcg,
                 problem: "must be a finite fraction of the mean chord in [0, 1]",
             })?;
-        let point = trim(
-            &aircraft,
-            &TrimTarget::level(config.trim_vt_fps, config.trim_alt_ft),
-            &TrimOptions::default(),
-        )?;
+        let sim_config = SimConfig {
+            integrator: Integrator::Rk4,
+            max_step_s: 1.0 / config.sim_hz,
+            envelope_policy: EnvelopePolicy::Report,
+            // The task checks the floor itself (a crash), so the simulation never stops.
+            ground_alt_ft: None,
+        };
+        let mut spec = FlightSpec::new(Start::Trim {
+            target: TrimTarget::level(config.trim_vt_fps, config.trim_alt_ft),
+            options: TrimOptions::default(),
+            controls: None,
+        });
+        spec.actuators = config.actuators;
+        spec.config = sim_config;
+        let point = fly(aircraft.clone(), &spec, TrimOf).map_err(setup_error)??;
         // Every reset draw must be a valid state (a vector env's autoreset cannot fail): check
         // the corners of the sampling box against the equations' domain.
         let s = config.reset_noise_scale;
@@ -200,19 +213,12 @@ impl Task {
                 VarKind::Output(_) => {}
             }
         }
-        let sim_config = SimConfig {
-            integrator: Integrator::Rk4,
-            max_step_s: 1.0 / config.sim_hz,
-            envelope_policy: EnvelopePolicy::Report,
-            // The task checks the floor itself (a crash), so the simulation never stops.
-            ground_alt_ft: None,
-        };
         Ok(Task {
             kind,
             def: kind.def(),
             config,
             aircraft,
-            sim_config,
+            spec,
             dt_s: 1.0 / config.agent_hz,
             trim_state: point.state,
             trim_controls: point.controls,
@@ -288,14 +294,8 @@ impl Task {
 
     /// A new episode, reset with `rand` (at least [`N_RANDOM`] uniforms in `[0, 1)`).
     pub fn new_episode(&self, rand: &[f64], over: &Overrides) -> Result<Episode, TaskError> {
-        let sim = Simulation::new(
-            self.aircraft.clone(),
-            self.trim_state,
-            self.trim_controls,
-            0.0,
-            self.sim_config,
-        )
-        .map_err(|e| TaskError::Options(e.to_string()))?;
+        let (x, u) = (self.trim_state, self.trim_controls);
+        let sim = self.new_sim(self.aircraft.clone(), x, u, Severity::None, 0)?;
         let mut ep = Episode {
             sim,
             goal: Goal::default(),
@@ -346,7 +346,17 @@ impl Task {
                 uc[k] = *v;
             }
         }
-        let sim = self.new_sim(x, uc, rand, over)?;
+        let aircraft = match over.wind_ned_fps {
+            Some(w) if w != [0.0; 3] => self
+                .aircraft
+                .clone()
+                .with_wind_ned_fps(w)
+                .map_err(|e| TaskError::Options(format!("wind_ned_fps: {e}")))?,
+            _ => self.aircraft.clone(),
+        };
+        let [a, b] = TURBULENCE_SEED_RAND.map(|i| (rand[i] * 4_294_967_296.0) as u64);
+        let turbulence = over.turbulence.unwrap_or(Severity::None);
+        let sim = self.new_sim(aircraft, x, uc, turbulence, a << 32 | b)?;
 
         let def = self.def;
         let mut goal = Goal::default();
@@ -387,41 +397,23 @@ impl Task {
         Ok(())
     }
 
-    /// The simulation of a new episode: the aircraft in the episode's wind, with the
-    /// actuators (if configured) and the turbulence (if asked for, seeded from `rand`).
+    /// The simulation of an episode: `aircraft` (the task's, in the episode's wind) from
+    /// `(x, u)` with the task's equipment and `turbulence` seeded by `seed`, equipped by the
+    /// core ([`equip`]).
     fn new_sim(
         &self,
+        aircraft: F16,
         x: [f64; N_STATES],
         u: [f64; N_CONTROLS],
-        rand: &[f64],
-        over: &Overrides,
+        turbulence: Severity,
+        seed: u64,
     ) -> Result<Simulation<F16>, TaskError> {
-        let aircraft = match over.wind_ned_fps {
-            Some(w) if w != [0.0; 3] => self
-                .aircraft
-                .clone()
-                .with_wind_ned_fps(w)
-                .map_err(|e| TaskError::Options(format!("wind_ned_fps: {e}")))?,
-            _ => self.aircraft.clone(),
+        let spec = FlightSpec {
+            turbulence,
+            seed,
+            ..self.spec.clone()
         };
-        let mut sim = Simulation::new(aircraft, x, u, 0.0, self.sim_config)
-            .map_err(|e| TaskError::Options(format!("initial state: {e}")))?;
-        if self.config.actuators {
-            sim.set_actuators(f16_actuators())
-                .map_err(|e| TaskError::Options(format!("initial controls: {e}")))?;
-        }
-        if let Some(severity) = over.turbulence.filter(|s| *s != Severity::None) {
-            let [a, b] = TURBULENCE_SEED_RAND.map(|i| (rand[i] * 4_294_967_296.0) as u64);
-            let dryden = Dryden::new(
-                severity,
-                self.aircraft.data().constants.span_ft,
-                a << 32 | b,
-            )
-            .map_err(|e| TaskError::Options(format!("turbulence: {e}")))?;
-            sim.set_turbulence(Some(dryden))
-                .map_err(|e| TaskError::Options(format!("turbulence: {e}")))?;
-        }
-        Ok(sim)
+        equip(aircraft, x, u, &spec).map_err(setup_error)
     }
 
     /// One agent step with a validated action (see [`Task::check_action`]); never fails: a
@@ -543,6 +535,36 @@ impl Task {
             .iter()
             .for_each(|&v| put(v));
         put(f64::from(ep.reason as u8));
+    }
+}
+
+/// The trim point of the task's flight (the core builds the flight once: the equipment is
+/// checked before any episode).
+struct TrimOf;
+
+impl FlightVisitor<F16> for TrimOf {
+    type Output = Result<TrimPoint<F16>, TaskError>;
+
+    fn visit<B: Aircraft + 'static>(
+        self,
+        _: Simulation<B>,
+        started: &Started<F16>,
+    ) -> Self::Output {
+        started
+            .trim
+            .clone()
+            .ok_or_else(|| TaskError::Options("the starting condition was not trimmed".to_string()))
+    }
+}
+
+/// The core's setup error in the task's words.
+fn setup_error(e: FlightError) -> TaskError {
+    match e {
+        FlightError::Trim(e) => TaskError::Trim(e),
+        e @ (FlightError::Turbulence(_) | FlightError::NoGusts { .. }) => {
+            TaskError::Options(format!("turbulence: {e}"))
+        }
+        e => TaskError::Options(format!("initial state: {e}")),
     }
 }
 

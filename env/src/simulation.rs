@@ -1,11 +1,18 @@
 //! `acsim.Simulation`: the F-16 over flat (Euler or quaternion attitude) or round Earth, with
-//! optional actuators, steady wind and Dryden turbulence. The keyword arguments are plain
-//! data ([`SimOptions`]) built into a simulation by one function ([`SimOptions::build`]).
+//! optional actuators, steady wind and Dryden turbulence: parse → spec → core. The keyword
+//! arguments are plain data ([`SimOptions`]) parsed into the core's
+//! [`acsim::flight::FlightSpec`], which the core's one flight setup builds
+//! ([`acsim::flight::fly`]).
 
+use core::any::{type_name, Any};
+
+use acsim::dynamics::Equations;
+use acsim::f16_model::STATE_INFO;
 use acsim::flat_quaternion::{FlatQuaternion, QuatState};
+use acsim::flight::{equip, fly, FlightError, FlightSpec, FlightVisitor, Flyable, Start, Started};
 use acsim::round_earth::{RoundEarth, RoundState};
-use acsim::turbulence::{Dryden, Severity};
-use acsim::{Aircraft, Integrator, SimConfig, StateVector, F16};
+use acsim::turbulence::Severity;
+use acsim::{Aircraft, Integrator, SimConfig, Simulation, StateVector, F16};
 use numpy::{PyArray1, PyReadonlyArray1};
 use pyo3::prelude::*;
 
@@ -45,33 +52,20 @@ fn state_of<S: StateVector>(what: &str, v: &[f64]) -> Result<S> {
     })
 }
 
-/// The Dryden generator for a severity name (None or "none": calm air).
-fn dryden(aircraft: &F16, turbulence: Option<&str>, seed: u64) -> Result<Option<Dryden>> {
-    let Some(name) = turbulence else {
-        return Ok(None);
-    };
-    let severity = Severity::from_name(name).map_err(|e| value(e.to_string()))?;
-    if severity == Severity::None {
-        return Ok(None);
-    }
-    let d = Dryden::new(severity, aircraft.data().constants.span_ft, seed)
-        .map_err(|e| value(e.to_string()))?;
-    Ok(Some(d))
-}
-
-/// The options of `acsim.Simulation(...)` (its keyword arguments) as plain data, built into a
-/// simulation by [`SimOptions::build`]; the defaults are the Python signature's.
+/// The options of `acsim.Simulation(...)` (its keyword arguments) as plain data, parsed into
+/// the core's [`FlightSpec`] and built by the core ([`acsim::flight`]); the defaults are the
+/// Python signature's.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct SimOptions<'a> {
     /// Start time, s.
     pub t0_s: f64,
-    /// Integrator name (`euler`, `rk2`, `rk4`, `rk45`).
+    /// Integrator name ([`Integrator::TABLE`]).
     pub integrator: &'a str,
     /// Largest integration step, s.
     pub max_step_s: f64,
     /// Fly the F-16's surface actuators.
     pub actuators: bool,
-    /// Dryden turbulence severity name (`None` or `"none"`: calm air).
+    /// Dryden turbulence severity name ([`Severity::TABLE`]; `None` or `"none"`: calm air).
     pub turbulence: Option<&'a str>,
     /// Turbulence seed.
     pub seed: u64,
@@ -106,33 +100,8 @@ impl Default for SimOptions<'_> {
 }
 
 impl SimOptions<'_> {
-    /// The simulation of `aircraft` from state `x` (13 values, or the chosen equations' own
-    /// length) and controls `u` with these options; errors name the option.
-    pub fn build(&self, aircraft: &F16, x: &[f64], controls: &[f64]) -> Result<Sim> {
-        let integrator = Integrator::from_name(self.integrator).ok_or_else(|| {
-            value(format!(
-                "unknown integrator `{}` (expected euler, rk2, rk4 or rk45)",
-                self.integrator
-            ))
-        })?;
-        let u: [f64; 4] = fixed_slice("controls", controls)?;
-        let config = SimConfig {
-            integrator,
-            max_step_s: self.max_step_s,
-            ..SimConfig::default()
-        };
-        let mut ac = aircraft.clone();
-        if let Some(w) = self.wind_ned_fps {
-            ac = ac
-                .with_wind_ned_fps(w)
-                .map_err(|e| value(format!("wind_ned_fps: {e}")))?;
-        }
-        let turb = dryden(&ac, self.turbulence, self.seed)?;
-        let acts = if self.actuators {
-            acsim::actuator::f16_actuators()
-        } else {
-            Vec::new()
-        };
+    /// The equations of motion `earth` and `attitude` choose.
+    fn equations(&self) -> Result<Equations> {
         let round = match self.earth {
             "flat" => false,
             "round" => true,
@@ -157,44 +126,112 @@ impl SimOptions<'_> {
                 )))
             }
         };
-        if !round && (self.lat_deg.is_some() || self.lon_deg.is_some()) {
+        Ok(Equations::from_earth_attitude(round, quaternion))
+    }
+
+    /// The core's flight spec of these options, starting from `start`; errors name the
+    /// option.
+    pub fn spec(&self, start: Start) -> Result<FlightSpec> {
+        let integrator: Integrator = self
+            .integrator
+            .parse()
+            .map_err(|e: acsim::names::UnknownName| value(e.to_string()))?;
+        let turbulence = match self.turbulence {
+            None => Severity::None,
+            Some(name) => Severity::from_name(name).map_err(|e| value(e.to_string()))?,
+        };
+        let equations = self.equations()?;
+        if equations != Equations::RoundEarth && (self.lat_deg.is_some() || self.lon_deg.is_some())
+        {
             return Err(value("lat_deg and lon_deg need earth=\"round\""));
         }
-        Ok(if round {
-            let model = RoundEarth::new(ac);
-            let x0: RoundState = if x.len() == 13 {
-                let flat: [f64; 13] = x.try_into().expect("13 values");
-                model
-                    .state_from_flat(
-                        &flat,
-                        self.lat_deg.unwrap_or(0.0),
-                        self.lon_deg.unwrap_or(0.0),
-                        0.0,
-                    )
-                    .map_err(|e| value(e.to_string()))?
-            } else {
-                state_of("state (13 flat-Earth or 15 round-Earth values)", x)?
-            };
-            let sim = acsim::Simulation::new(model, x0, u, self.t0_s, config)?
-                .with_actuators(acts)?
-                .with_turbulence(turb)?;
-            Sim::Round(sim)
-        } else if quaternion {
-            let x0: QuatState = if x.len() == 13 {
-                FlatQuaternion::<F16>::from_euler_state(&x.try_into().expect("13 values"))
-            } else {
-                state_of("state (13 Euler or 14 quaternion values)", x)?
-            };
-            let sim = acsim::Simulation::new(FlatQuaternion::new(ac), x0, u, self.t0_s, config)?
-                .with_actuators(acts)?
-                .with_turbulence(turb)?;
-            Sim::Quaternion(sim)
+        Ok(FlightSpec {
+            equations,
+            wind_ned_fps: self.wind_ned_fps,
+            actuators: self.actuators,
+            turbulence,
+            seed: self.seed,
+            config: SimConfig {
+                integrator,
+                max_step_s: self.max_step_s,
+                ..SimConfig::default()
+            },
+            start,
+            lat_deg: self.lat_deg.unwrap_or(0.0),
+            lon_deg: self.lon_deg.unwrap_or(0.0),
+            t0_s: self.t0_s,
+        })
+    }
+
+    /// The simulation of `aircraft` from state `x` (13 flat-Earth Euler values, or the chosen
+    /// equations' own length) and controls `u` with these options: parsed into a
+    /// [`FlightSpec`], built by the core; errors name the option.
+    pub fn build(&self, aircraft: &F16, x: &[f64], controls: &[f64]) -> Result<Sim> {
+        let u: [f64; 4] = fixed_slice("controls", controls)?;
+        let spec = self.spec(Start::State {
+            state: x.to_vec(),
+            controls: u.to_vec(),
+        })?;
+        let ac = aircraft.clone();
+        if x.len() == STATE_INFO.len() {
+            return fly(ac, &spec, IntoSim)?;
+        }
+        // A state in the chosen equations' own form (not the flat-Earth start `fly` takes):
+        // the aircraft in its wind, equipped by the core as `fly` equips it.
+        let ac = match spec.wind_ned_fps {
+            Some(w) => ac.with_wind(w).map_err(FlightError::Wind)?,
+            None => ac,
+        };
+        Ok(match spec.equations {
+            Equations::FlatEuler => Sim::Flat(equip(ac, state_of("state", x)?, u, &spec)?),
+            Equations::FlatQuaternion => {
+                let x0: QuatState = state_of("state (13 Euler or 14 quaternion values)", x)?;
+                Sim::Quaternion(equip(FlatQuaternion::new(ac), x0, u, &spec)?)
+            }
+            Equations::RoundEarth => {
+                let x0: RoundState = state_of("state (13 flat-Earth or 15 round-Earth values)", x)?;
+                Sim::Round(equip(RoundEarth::new(ac), x0, u, &spec)?)
+            }
+        })
+    }
+}
+
+/// The core's flight into [`Sim`], by the type of its equations of motion.
+struct IntoSim;
+
+impl FlightVisitor<F16> for IntoSim {
+    type Output = Result<Sim>;
+
+    fn visit<B: Aircraft + 'static>(self, sim: Simulation<B>, _: &Started<F16>) -> Result<Sim> {
+        let mut slot = Some(sim);
+        let any: &mut dyn Any = &mut slot;
+        if let Some(s) = take::<Simulation<F16>>(any) {
+            Ok(Sim::Flat(s))
+        } else if let Some(s) = take::<Simulation<FlatQuaternion<F16>>>(any) {
+            Ok(Sim::Quaternion(s))
+        } else if let Some(s) = take::<Simulation<RoundEarth<F16>>>(any) {
+            Ok(Sim::Round(s))
         } else {
-            let x0: [f64; 13] = state_of("state", x)?;
-            let sim = acsim::Simulation::new(ac, x0, u, self.t0_s, config)?
-                .with_actuators(acts)?
-                .with_turbulence(turb)?;
-            Sim::Flat(sim)
+            Err(value(format!(
+                "the {} equations of motion have no Python simulation",
+                type_name::<B>()
+            )))
+        }
+    }
+}
+
+/// The `T` in `any` when it holds an `Option<T>`.
+fn take<T: 'static>(any: &mut dyn Any) -> Option<T> {
+    any.downcast_mut::<Option<T>>()?.take()
+}
+
+impl From<FlightError> for crate::errors::Error {
+    /// The core's setup error in the Python options' words.
+    fn from(e: FlightError) -> Self {
+        value(match e {
+            FlightError::Wind(e) => format!("wind_ned_fps: {e}"),
+            FlightError::Placement(e) => e.to_string(),
+            e => e.to_string(),
         })
     }
 }
