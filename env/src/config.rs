@@ -30,17 +30,17 @@ pub const MAX_TARGET: usize = 4;
 /// Most reward terms any task has.
 pub const MAX_TERMS: usize = 5;
 
-/// Default agent (action) rate, Hz.
-pub const DEFAULT_AGENT_HZ: f64 = 10.0;
-/// Default internal RK4 rate, Hz.
-pub const DEFAULT_SIM_HZ: f64 = 100.0;
+/// Default agent (action) rate, Hz ([`acsim::defaults::AGENT_HZ`]).
+pub const DEFAULT_AGENT_HZ: f64 = acsim::defaults::AGENT_HZ;
+/// Default internal RK4 rate, Hz ([`acsim::defaults::SIM_HZ`]).
+pub const DEFAULT_SIM_HZ: f64 = acsim::defaults::SIM_HZ;
 /// Default c.g. position, fraction of c̄: statically stable (at the book's 0.35 the open-loop
-/// F-16 diverges slowly in pitch).
-pub const DEFAULT_XCG: f64 = 0.3;
+/// F-16 diverges slowly in pitch; [`acsim::defaults::STABLE_XCG`]).
+pub const DEFAULT_XCG: f64 = acsim::defaults::STABLE_XCG;
 /// Default airspeed of the trimmed starting condition, ft/s.
 pub const DEFAULT_TRIM_VT_FPS: f64 = 500.0;
-/// Default altitude of the trimmed starting condition, ft.
-pub const DEFAULT_TRIM_ALT_FT: f64 = 10_000.0;
+/// Default altitude of the trimmed starting condition, ft ([`acsim::defaults::TRIM_ALT_FT`]).
+pub const DEFAULT_TRIM_ALT_FT: f64 = acsim::defaults::TRIM_ALT_FT;
 /// Default scale of the reset perturbations.
 pub const DEFAULT_RESET_NOISE_SCALE: f64 = 1.0;
 /// Surface actuators on by default.
