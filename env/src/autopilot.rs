@@ -4,7 +4,7 @@
 //! drives it; nothing of the control law is re-implemented in Python.
 
 use acsim::autopilot::{
-    Autopilot, AutopilotGains, AutopilotInputs, AutopilotState, TrimFeedForward,
+    Autopilot, AutopilotGains, AutopilotInputs, AutopilotState, TrimFeedForward, GAINS,
 };
 use acsim::f16_model::ctrl;
 use acsim::rigid_body::idx;
@@ -107,32 +107,13 @@ impl PyAutopilot {
         self.ap.dt_s
     }
 
-    /// The gains (name → value; see `docs/autopilot.md`).
+    /// The gains (name → value, in the order of the core's table `acsim::autopilot::GAINS`;
+    /// see `docs/autopilot.md`).
     #[getter]
     fn gains<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
-        let g = &self.ap.gains;
         let d = PyDict::new(py);
-        for (k, v) in [
-            ("k_alpha", g.k_alpha),
-            ("kp_q_s", g.kp_q_s),
-            ("ki_q", g.ki_q),
-            ("k_gamma_ps", g.k_gamma_ps),
-            ("dn_max_g", g.dn_max_g),
-            ("kp_alt_ps", g.kp_alt_ps),
-            ("ki_alt_ps2", g.ki_alt_ps2),
-            ("hdot_max_fps", g.hdot_max_fps),
-            ("k_heading_ps", g.k_heading_ps),
-            ("bank_max_deg", g.bank_max_deg),
-            ("k_phi", g.k_phi),
-            ("k_p_s", g.k_p_s),
-            ("k_r_s", g.k_r_s),
-            ("washout_tau_s", g.washout_tau_s),
-            ("k_beta", g.k_beta),
-            ("kp_vt_per_fps", g.kp_vt_per_fps),
-            ("ki_vt_per_ft", g.ki_vt_per_ft),
-            ("qbar_ref_psf", g.qbar_ref_psf),
-        ] {
-            d.set_item(k, v)?;
+        for gain in &GAINS {
+            d.set_item(gain.name, (gain.get)(&self.ap.gains))?;
         }
         Ok(d)
     }
