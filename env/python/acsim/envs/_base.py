@@ -3,8 +3,9 @@
 The task logic (observation, reward, termination, reset sampling) is Rust
 (``acsim._core.Task`` / ``acsim._core.TaskBatch``, one implementation for both); this module
 only draws the random numbers from ``np_random``, allocates the output arrays and shapes the
-results into Gymnasium's API. The per-task modules (``altitude_hold.py`` ...) hold the
-documentation and the defaults.
+results into Gymnasium's API. The per-task modules (``altitude_hold.py`` ...) hold only the
+documentation (a :class:`~acsim.envs._doc.TaskDoc`), which binds their classes to the task:
+``class F16AltitudeHoldEnv(F16Env, doc=DOC)``.
 """
 
 from __future__ import annotations
@@ -21,6 +22,7 @@ from gymnasium.vector import AutoresetMode, VectorEnv
 from gymnasium.vector.utils import batch_space
 
 from acsim import _core
+from acsim.envs._doc import TaskDoc
 from acsim.envs.randomize import RandomizeSpec, Randomizer, merge_options
 from acsim.render import render_frame
 
@@ -67,6 +69,13 @@ class F16Env(gym.Env[np.ndarray, np.ndarray]):
 
     metadata: dict[str, Any] = {"render_modes": RENDER_MODES, "render_fps": 10}
     _task_name: ClassVar[str]
+
+    def __init_subclass__(cls, doc: Optional[TaskDoc] = None, **kwargs: Any) -> None:
+        """A task's env: ``doc`` names the task and is the specification."""
+        super().__init_subclass__(**kwargs)
+        if doc is not None:
+            cls._task_name = doc.task
+            cls.__doc__ = doc.env_doc()
 
     def __init__(
         self,
@@ -183,6 +192,14 @@ class F16VectorEnv(VectorEnv[np.ndarray, np.ndarray, np.ndarray]):
     }
     _task_name: ClassVar[str]
     _default_max_episode_steps: ClassVar[int]
+
+    def __init_subclass__(cls, doc: Optional[TaskDoc] = None, **kwargs: Any) -> None:
+        """A task's native vector env: ``doc`` names the task and its episode length."""
+        super().__init_subclass__(**kwargs)
+        if doc is not None:
+            cls._task_name = doc.task
+            cls._default_max_episode_steps = doc.max_episode_steps
+            cls.__doc__ = doc.vector_doc()
 
     def __init__(
         self,

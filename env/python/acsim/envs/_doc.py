@@ -2,15 +2,18 @@
 Rust declarations: the reward tables (``acsim._core.task_rewards``), the observation length
 and the env defaults (``acsim._core.ENV_DEFAULTS``).
 
-Each task module passes only its own prose and observation rows to :func:`env_doc`;
-``tests/python/test_env_docs.py`` checks the tables against the Rust layout and values.
+Each task module declares only its own prose and observation rows (a :class:`TaskDoc`); its
+id and episode length come from the registry (``acsim._ENVS``), its targets from the Rust
+layout. ``tests/python/test_env_docs.py`` checks the tables against the Rust layout and values.
 """
 
 from __future__ import annotations
 
 import math
+from dataclasses import dataclass
 from typing import Any
 
+import acsim
 from acsim import _core
 
 #: The env constructors' defaults (agent and simulation rates, c.g., trim, reset noise,
@@ -168,40 +171,67 @@ def rewards(task: str, note: str) -> str:
     )
 
 
-def env_doc(
-    env_id: str,
-    task: str,
-    *,
-    summary: str,
-    description: str,
-    obs_note: str,
-    obs_rows: str,
-    reward_note: str,
-    start: str,
-    max_steps: int,
-    success: str = "",
-    extra_args: str = ".",
-) -> str:
-    """The docstring of a task's single env: Gymnasium's sections, in order."""
-    n_obs, clip = len(_core.task_layout(task)[0]), _core.OBS_CLIP
-    hz = DEFAULTS["agent_hz"]
-    end = EPISODE_END.format(success=success, steps=max_steps, seconds=max_steps / hz, agent_hz=hz)
-    return (
-        f"``{env_id}``: {summary}\n\n    ## Description\n{description}{ACTION_SPACE}"
-        f"\n    ## Observation Space\n\n    ``Box(-{clip:g}, {clip:g}, ({n_obs},), float32)``: "
-        f"normalized, clipped to ±{clip:g}.{obs_note}\n{COMMON_OBS}\n{obs_rows}\n{rewards(task, reward_note)}"
-        f"\n    ## Starting State\n{start}{INFO}{end}"
-        f"{ARGUMENTS.format(id=env_id, extra=extra_args, **DEFAULTS)}"
-        f"{VECTOR.format(id=env_id, vec=_class(task) + 'VectorEnv')}{VERSION}"
-    )
+@dataclass(frozen=True)
+class TaskDoc:
+    """What a task module writes of its envs' docstrings; the rest is rendered.
 
+    ``module`` and ``summary`` are the task module's ``__name__`` and ``__doc__`` (whose
+    last name is the task, paired with its Rust file; the docstring is ``"``<id>``: <summary>"``).
+    """
 
-def _class(task: str) -> str:
-    """The class-name stem of a task's envs: ``altitude_hold`` -> ``F16AltitudeHold``."""
-    return "F16" + "".join(w.capitalize() for w in task.split("_"))
+    module: str
+    summary: str
+    description: str
+    obs_note: str
+    obs_rows: str
+    reward_note: str
+    start: str
+    #: Words before the list of targets (``the current command``).
+    targets: str = ""
+    success: str = ""
+    extra_args: str = "."
 
+    @property
+    def task(self) -> str:
+        """The task's name (``altitude_hold``)."""
+        return self.module.rsplit(".", 1)[-1]
 
-def vector_doc(env_id: str, task: str) -> str:
-    """The docstring of a task's native vector env."""
-    name = _class(task)
-    return f"Native vector env of :class:`{name}Env`.\n" + VECTOR.format(id=env_id, vec=name + "VectorEnv")
+    @property
+    def _registered(self) -> tuple[str, str, str, int]:
+        """The task's row of the registry: id, module, class stem, episode length."""
+        return next(e for e in acsim._ENVS if e[1] == self.task)
+
+    @property
+    def env_id(self) -> str:
+        """The registered env id."""
+        return self._registered[0]
+
+    @property
+    def max_episode_steps(self) -> int:
+        """The registered episode length, agent steps."""
+        return self._registered[3]
+
+    def env_doc(self) -> str:
+        """The docstring of the task's single env: Gymnasium's sections, in order."""
+        task, env_id = self.task, self.env_id
+        n_obs, clip = len(_core.task_layout(task)[0]), _core.OBS_CLIP
+        targets = ", ".join(f"``{t}``" for t in _core.task_layout(task)[2])
+        hz = DEFAULTS["agent_hz"]
+        steps = self.max_episode_steps
+        end = EPISODE_END.format(success=self.success, steps=steps, seconds=steps / hz, agent_hz=hz)
+        return (
+            f"{self.summary}\n\n    ## Description\n{self.description}{ACTION_SPACE}"
+            f"\n    ## Observation Space\n\n    ``Box(-{clip:g}, {clip:g}, ({n_obs},), float32)``: "
+            f"normalized, clipped to ±{clip:g}.{self.obs_note}\n{COMMON_OBS}\n{self.obs_rows}\n"
+            f"{rewards(task, self.reward_note)}\n    ## Starting State\n{self.start}\n"
+            f'    Targets (``info["target"]``): {self.targets}{" " if self.targets else ""}{targets}.\n'
+            f"{INFO}{end}{ARGUMENTS.format(id=env_id, extra=self.extra_args, **DEFAULTS)}"
+            f"{VECTOR.format(id=env_id, vec=self._registered[2] + 'VectorEnv')}{VERSION}"
+        )
+
+    def vector_doc(self) -> str:
+        """The docstring of the task's native vector env."""
+        name = self._registered[2]
+        return f"Native vector env of :class:`{name}Env`.\n" + VECTOR.format(
+            id=self.env_id, vec=name + "VectorEnv"
+        )

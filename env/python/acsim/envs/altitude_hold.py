@@ -2,20 +2,14 @@
 
 from __future__ import annotations
 
-from acsim.envs import _doc
-from acsim.envs._base import F16Env, F16VectorEnv
-
 __all__ = ["F16AltitudeHoldEnv", "F16AltitudeHoldVectorEnv"]
 
-ID = "acsim/F16AltitudeHold-v0"
-TASK = "altitude_hold"
-MAX_EPISODE_STEPS = 600
+from acsim.envs._base import F16Env, F16VectorEnv
+from acsim.envs._doc import TaskDoc
 
-DOC = _doc.env_doc(
-    ID,
-    TASK,
-    max_steps=MAX_EPISODE_STEPS,
-    summary="hold a target altitude in the nonlinear F-16.",
+DOC = TaskDoc(
+    __name__,
+    __doc__,
     description="""
     The Stevens & Lewis nonlinear F-16 (13 states, flat Earth, RK4) starts near a trimmed
     wings-level condition (500 ft/s, 10 000 ft by default) and must fly to and hold a target
@@ -32,18 +26,12 @@ DOC = _doc.env_doc(
     uniforms: altitude ±1000 ft, airspeed ±50 ft/s, α ±2°, θ ±3°, φ ±10°, ψ anywhere,
     p, q, r ±0.05 rad/s, β ±1°; controls at trim. Target: starting altitude ±1000 ft,
     trim airspeed. All ranges scale with ``reset_noise_scale``.
-
-    Targets (``info["target"]``): ``alt_ft``, ``vt_fps``.
-""",
-)
+""",)
 
 
-class F16AltitudeHoldEnv(F16Env):
-    __doc__ = DOC
-    _task_name = TASK
+class F16AltitudeHoldEnv(F16Env, doc=DOC):
+    pass
 
 
-class F16AltitudeHoldVectorEnv(F16VectorEnv):
-    __doc__ = _doc.vector_doc(ID, TASK)
-    _task_name = TASK
-    _default_max_episode_steps = MAX_EPISODE_STEPS
+class F16AltitudeHoldVectorEnv(F16VectorEnv, doc=DOC):
+    pass

@@ -2,20 +2,14 @@
 
 from __future__ import annotations
 
-from acsim.envs import _doc
-from acsim.envs._base import F16Env, F16VectorEnv
-
 __all__ = ["F16AttitudeTrackingEnv", "F16AttitudeTrackingVectorEnv"]
 
-ID = "acsim/F16AttitudeTracking-v0"
-TASK = "attitude_tracking"
-MAX_EPISODE_STEPS = 600
+from acsim.envs._base import F16Env, F16VectorEnv
+from acsim.envs._doc import TaskDoc
 
-DOC = _doc.env_doc(
-    ID,
-    TASK,
-    max_steps=MAX_EPISODE_STEPS,
-    summary="track roll and pitch commands.",
+DOC = TaskDoc(
+    __name__,
+    __doc__,
     description="""
     The nonlinear F-16 starts near a trimmed wings-level condition and must track a sequence
     of roll and pitch-attitude commands, each held for 5 s: 8 commands (φ within ±45°,
@@ -33,19 +27,15 @@ DOC = _doc.env_doc(
     As ``acsim/F16AltitudeHold-v0`` (trim perturbed by ``np_random``), plus the command
     sequence. ``reset(options={"commands": [(phi_rad, theta_rad), ...]})`` sets 1–8
     commands.
-
-    Targets (``info["target"]``): the current command ``phi_rad``, ``theta_rad``.
 """,
+    targets="the current command",
     extra_args="; and ``commands``.",
 )
 
 
-class F16AttitudeTrackingEnv(F16Env):
-    __doc__ = DOC
-    _task_name = TASK
+class F16AttitudeTrackingEnv(F16Env, doc=DOC):
+    pass
 
 
-class F16AttitudeTrackingVectorEnv(F16VectorEnv):
-    __doc__ = _doc.vector_doc(ID, TASK)
-    _task_name = TASK
-    _default_max_episode_steps = MAX_EPISODE_STEPS
+class F16AttitudeTrackingVectorEnv(F16VectorEnv, doc=DOC):
+    pass

@@ -2,20 +2,14 @@
 
 from __future__ import annotations
 
-from acsim.envs import _doc
-from acsim.envs._base import F16Env, F16VectorEnv
-
 __all__ = ["F16HeadingHoldEnv", "F16HeadingHoldVectorEnv"]
 
-ID = "acsim/F16HeadingHold-v0"
-TASK = "heading_hold"
-MAX_EPISODE_STEPS = 900
+from acsim.envs._base import F16Env, F16VectorEnv
+from acsim.envs._doc import TaskDoc
 
-DOC = _doc.env_doc(
-    ID,
-    TASK,
-    max_steps=MAX_EPISODE_STEPS,
-    summary="hold heading, altitude and airspeed targets.",
+DOC = TaskDoc(
+    __name__,
+    __doc__,
     description="""
     The nonlinear F-16 starts near a trimmed wings-level condition and must turn to a
     target heading up to ±90° away, then hold it together with a target altitude (starting
@@ -31,18 +25,12 @@ DOC = _doc.env_doc(
     start="""
     As ``acsim/F16AltitudeHold-v0`` (trim perturbed by ``np_random``); targets: heading
     ψ₀ ± 90°, altitude: starting altitude ± 1000 ft, airspeed: trim ± 50 ft/s.
-
-    Targets (``info["target"]``): ``psi_rad``, ``alt_ft``, ``vt_fps``.
-""",
-)
+""",)
 
 
-class F16HeadingHoldEnv(F16Env):
-    __doc__ = DOC
-    _task_name = TASK
+class F16HeadingHoldEnv(F16Env, doc=DOC):
+    pass
 
 
-class F16HeadingHoldVectorEnv(F16VectorEnv):
-    __doc__ = _doc.vector_doc(ID, TASK)
-    _task_name = TASK
-    _default_max_episode_steps = MAX_EPISODE_STEPS
+class F16HeadingHoldVectorEnv(F16VectorEnv, doc=DOC):
+    pass

@@ -2,20 +2,14 @@
 
 from __future__ import annotations
 
-from acsim.envs import _doc
-from acsim.envs._base import F16Env, F16VectorEnv
-
 __all__ = ["F16WaypointsEnv", "F16WaypointsVectorEnv"]
 
-ID = "acsim/F16Waypoints-v0"
-TASK = "waypoints"
-MAX_EPISODE_STEPS = 1200
+from acsim.envs._base import F16Env, F16VectorEnv
+from acsim.envs._doc import TaskDoc
 
-DOC = _doc.env_doc(
-    ID,
-    TASK,
-    max_steps=MAX_EPISODE_STEPS,
-    summary="fly through a sequence of waypoints.",
+DOC = TaskDoc(
+    __name__,
+    __doc__,
     description="""
     The nonlinear F-16 starts near a trimmed wings-level condition and must fly through 4
     waypoints in order. Each lies 6000–10 000 ft beyond the previous one, on a bearing
@@ -35,21 +29,16 @@ DOC = _doc.env_doc(
     As ``acsim/F16AltitudeHold-v0`` (trim perturbed by ``np_random``), plus the waypoints
     (from the start position and heading). ``reset(options={"waypoints": [(north_ft,
     east_ft, alt_ft), ...]})`` sets 1–4 waypoints.
-
-    Targets (``info["target"]``): the current waypoint ``north_ft``, ``east_ft``, ``alt_ft``
-    and its ``index``.
 """,
+    targets="the current waypoint's",
     success="\n    4. reaches the last waypoint: success (4).",
     extra_args="; and ``waypoints``.",
 )
 
 
-class F16WaypointsEnv(F16Env):
-    __doc__ = DOC
-    _task_name = TASK
+class F16WaypointsEnv(F16Env, doc=DOC):
+    pass
 
 
-class F16WaypointsVectorEnv(F16VectorEnv):
-    __doc__ = _doc.vector_doc(ID, TASK)
-    _task_name = TASK
-    _default_max_episode_steps = MAX_EPISODE_STEPS
+class F16WaypointsVectorEnv(F16VectorEnv, doc=DOC):
+    pass
