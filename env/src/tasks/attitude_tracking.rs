@@ -7,8 +7,7 @@ use acsim::rigid_body::idx;
 
 use crate::config::{Reason, TaskError, MAX_TERMS, N_STATES};
 use crate::tasks::contract::{
-    all_finite, obs_names, wrap_pi, Goal, Layout, RewardTerm, Sampler, StepInfo, TaskDef,
-    N_COMMANDS,
+    obs_names, set_rows, wrap_pi, Goal, Layout, RewardTerm, Sampler, StepInfo, TaskDef,
 };
 
 /// Duration of one attitude command, s.
@@ -51,13 +50,12 @@ impl TaskDef for AttitudeTracking {
         }
     }
     fn set_commands(&self, goal: &mut Goal, cs: &[[f64; 2]]) -> Result<(), TaskError> {
-        if cs.is_empty() || cs.len() > N_COMMANDS || !cs.iter().all(|c| all_finite(c)) {
-            return Err(TaskError::Options(format!(
-                "`commands` must be 1 to {N_COMMANDS} finite (phi_rad, theta_rad) pairs"
-            )));
-        }
-        goal.commands[..cs.len()].copy_from_slice(cs);
-        goal.n_commands = cs.len();
+        goal.n_commands = set_rows(
+            &mut goal.commands,
+            cs,
+            "commands",
+            "(phi_rad, theta_rad) pairs",
+        )?;
         Ok(())
     }
     fn update_target(&self, goal: &mut Goal, steps: u64, dt_s: f64) {

@@ -291,3 +291,20 @@ pub fn wrap_pi(a: f64) -> f64 {
 pub fn all_finite(v: &[f64]) -> bool {
     v.iter().all(|x| x.is_finite())
 }
+
+/// Replace the first rows of `dst` with `rows` (1 to `N` finite rows) and return how many
+/// are in use; otherwise the error says `` `{what}` must be 1 to N finite {row}``.
+pub fn set_rows<const K: usize, const N: usize>(
+    dst: &mut [[f64; K]; N],
+    rows: &[[f64; K]],
+    what: &str,
+    row: &str,
+) -> Result<usize, TaskError> {
+    if rows.is_empty() || rows.len() > N || !rows.iter().all(|r| all_finite(r)) {
+        return Err(TaskError::Options(format!(
+            "`{what}` must be 1 to {N} finite {row}"
+        )));
+    }
+    dst[..rows.len()].copy_from_slice(rows);
+    Ok(rows.len())
+}

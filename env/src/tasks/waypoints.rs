@@ -7,8 +7,8 @@ use acsim::rigid_body::idx;
 
 use crate::config::{Reason, TaskError, MAX_TERMS, N_STATES};
 use crate::tasks::contract::{
-    all_finite, obs_names, wrap_pi, Goal, Layout, RewardKind, RewardTerm, Sampler, StepInfo,
-    TaskDef, N_WAYPOINTS,
+    obs_names, set_rows, wrap_pi, Goal, Layout, RewardKind, RewardTerm, Sampler, StepInfo, TaskDef,
+    N_WAYPOINTS,
 };
 
 /// Horizontal distance at which a waypoint counts as reached, ft.
@@ -87,13 +87,12 @@ impl TaskDef for Waypoints {
         }
     }
     fn set_waypoints(&self, goal: &mut Goal, ws: &[[f64; 3]]) -> Result<(), TaskError> {
-        if ws.is_empty() || ws.len() > N_WAYPOINTS || !ws.iter().all(|w| all_finite(w)) {
-            return Err(TaskError::Options(format!(
-                "`waypoints` must be 1 to {N_WAYPOINTS} finite (north_ft, east_ft, alt_ft) rows"
-            )));
-        }
-        goal.waypoints[..ws.len()].copy_from_slice(ws);
-        goal.n_waypoints = ws.len();
+        goal.n_waypoints = set_rows(
+            &mut goal.waypoints,
+            ws,
+            "waypoints",
+            "(north_ft, east_ft, alt_ft) rows",
+        )?;
         Ok(())
     }
     fn update_target(&self, goal: &mut Goal, _steps: u64, _dt_s: f64) {
