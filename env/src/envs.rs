@@ -22,6 +22,7 @@ use crate::episode::{Episode, Task};
 use crate::errors::{value, Result};
 use crate::recorder::EpisodeRecorder;
 use crate::tasks::TaskKind;
+use acsim::names::name_list;
 use acsim::turbulence::Severity;
 
 fn kind_of(name: &str) -> Result<TaskKind> {
@@ -130,10 +131,10 @@ fn parse_options(kind: TaskKind, options: Option<&Bound<'_, PyDict>>) -> Result<
             "turbulence" => {
                 if !v.is_none() {
                     let name: String = v.extract().map_err(|_| {
-                        value(
-                            "reset options: `turbulence` must be None or a severity name \
-                             (none, light, moderate, severe)",
-                        )
+                        value(format!(
+                            "reset options: `turbulence` must be None or a severity name ({})",
+                            name_list(&Severity::TABLE)
+                        ))
                     })?;
                     let sev = Severity::from_name(&name)
                         .map_err(|e| value(format!("reset options: turbulence: {e}")))?;
