@@ -4,33 +4,33 @@
 mod common;
 
 use common::{
-    acsim, fails_with, floats, json_of, reference, rel_err, succeeds, F16_CONTROLS, F16_STATES,
+    acsim, fails_with, floats, json_of, reference, rel_err, strings, succeeds, F16_CONTROLS,
+    F16_STATES,
 };
 
 const CHECK_STATE: &str = "500,0.5,-0.2,-1,1,-1,0.7,-0.8,0.9,1000,900,10000,90";
 
+/// The book's trim point (502 ft/s, sea level, xcg 0.35; Sec. 3.6), as JSON.
+const BOOK_TRIM: &[&str] = &[
+    "--vt-fps", "502", "--alt-ft", "0", "--xcg", "0.35", "--json",
+];
+
+/// `acsim derivatives` at the check case (xcg 0.4, controls 0.9, 20, −15, −20), as JSON.
+const CHECK_ARGS: &[&str] = &[
+    "derivatives",
+    "--xcg",
+    "0.4",
+    "--state",
+    CHECK_STATE,
+    "--controls",
+    "0.9,20,-15,-20",
+    "--json",
+];
+
 #[test]
 fn derivatives_json_reproduces_table_3_5_2() {
-    let out = acsim(&[
-        "derivatives",
-        "--aircraft",
-        "f16",
-        "--xcg",
-        "0.4",
-        "--state",
-        CHECK_STATE,
-        "--controls",
-        "0.9,20,-15,-20",
-        "--json",
-    ]);
-    let v = json_of(&out);
-    let names: Vec<&str> = v["state_names"]
-        .as_array()
-        .unwrap()
-        .iter()
-        .map(|s| s.as_str().unwrap())
-        .collect();
-    assert_eq!(names, F16_STATES);
+    let v = json_of(&acsim(&[CHECK_ARGS, &["--aircraft", "f16"]].concat()));
+    assert_eq!(strings(&v["state_names"]), F16_STATES);
     let want = floats(&reference()["check_cases"]["table_3_5_2"]["xd_expected"]);
     let got = floats(&v["state_dot"]);
     for (i, (g, w)) in got.iter().zip(&want).enumerate() {
@@ -40,19 +40,8 @@ fn derivatives_json_reproduces_table_3_5_2() {
         assert!(v["outputs"][k].as_f64().unwrap().is_finite(), "{k}");
     }
     // --inertia exact moves Pdot by ~2e-4 relative.
-    let out = acsim(&[
-        "derivatives",
-        "--xcg",
-        "0.4",
-        "--state",
-        CHECK_STATE,
-        "--controls",
-        "0.9,20,-15,-20",
-        "--json",
-        "--inertia",
-        "exact",
-    ]);
-    let pdot = floats(&json_of(&out)["state_dot"])[6];
+    let exact = json_of(&acsim(&[CHECK_ARGS, &["--inertia", "exact"]].concat()));
+    let pdot = floats(&exact["state_dot"])[6];
     assert!((1.5e-4..2.5e-4).contains(&rel_err(pdot, want[6])));
 }
 
@@ -73,26 +62,10 @@ fn bad_input_is_a_one_line_error_with_exit_code_2() {
         ],
         "--state",
     );
-    fails_with(
-        &[
-            "derivatives",
-            "--state",
-            CHECK_STATE,
-            "--controls",
-            "0.9,inf,0,0",
-        ],
-        "--controls",
-    );
-    fails_with(
-        &[
-            "derivatives",
-            "--state",
-            CHECK_STATE,
-            "--controls",
-            "0.9,x,0,0",
-        ],
-        "--controls",
-    );
+    for bad in ["0.9,inf,0,0", "0.9,x,0,0"] {
+        let args = ["derivatives", "--state", CHECK_STATE, "--controls", bad];
+        fails_with(&args, "--controls");
+    }
     fails_with(
         &[
             "derivatives",
@@ -103,30 +76,18 @@ fn bad_input_is_a_one_line_error_with_exit_code_2() {
         ],
         "vt_fps",
     );
-    fails_with(
-        &[
+    for (flag, value) in [("--aircraft-file", "/nonexistent/f16.toml"), ("--xcg", "7")] {
+        let args = [
             "derivatives",
-            "--aircraft-file",
-            "/nonexistent/f16.toml",
+            flag,
+            value,
             "--state",
             CHECK_STATE,
             "--controls",
             u,
-        ],
-        "--aircraft-file",
-    );
-    fails_with(
-        &[
-            "derivatives",
-            "--xcg",
-            "7",
-            "--state",
-            CHECK_STATE,
-            "--controls",
-            u,
-        ],
-        "--xcg",
-    );
+        ];
+        fails_with(&args, flag);
+    }
     fails_with(&["simulate", "--dt-s", "-0.01"], "--dt-s");
     fails_with(&["simulate", "--duration-s", "nan"], "--duration-s");
     fails_with(
@@ -151,20 +112,13 @@ fn bad_input_is_a_one_line_error_with_exit_code_2() {
 
 #[test]
 fn trim_json_has_the_contract_fields_and_the_book_values() {
-    let v = json_of(&acsim(&[
-        "trim",
-        "--aircraft",
-        "f16",
-        "--vt-fps",
-        "502",
-        "--alt-ft",
-        "0",
-        "--xcg",
-        "0.35",
-        "--gamma-deg",
-        "0",
-        "--json",
-    ]));
+    let args = [
+        &["trim", "--aircraft", "f16"],
+        BOOK_TRIM,
+        &["--gamma-deg", "0"],
+    ]
+    .concat();
+    let v = json_of(&acsim(&args));
     let state = v["state"].as_object().unwrap();
     for k in F16_STATES {
         assert!(state[k].is_f64(), "state.{k}");
@@ -223,16 +177,7 @@ fn trim_sweep_prints_a_power_curve() {
 
 #[test]
 fn linearize_json_has_full_and_partitioned_models() {
-    let v = json_of(&acsim(&[
-        "linearize",
-        "--vt-fps",
-        "502",
-        "--alt-ft",
-        "0",
-        "--xcg",
-        "0.35",
-        "--json",
-    ]));
+    let v = json_of(&acsim(&[&["linearize"], BOOK_TRIM].concat()));
     let n = v["state_names"].as_array().unwrap().len();
     assert_eq!(n, 13);
     assert_eq!(v["a"].as_array().unwrap().len(), 13);
@@ -247,24 +192,15 @@ fn linearize_json_has_full_and_partitioned_models() {
         .iter()
         .any(|s| s == "an_g"));
     let lon = &v["longitudinal"];
-    let names: Vec<&str> = lon["state_names"]
-        .as_array()
-        .unwrap()
-        .iter()
-        .map(|s| s.as_str().unwrap())
-        .collect();
     assert_eq!(
-        names,
+        strings(&lon["state_names"]),
         ["vt_fps", "alpha_rad", "theta_rad", "q_rps", "power_pct"]
     );
     let lat = &v["lateral"];
-    let names: Vec<&str> = lat["state_names"]
-        .as_array()
-        .unwrap()
-        .iter()
-        .map(|s| s.as_str().unwrap())
-        .collect();
-    assert_eq!(names, ["beta_rad", "phi_rad", "p_rps", "r_rps"]);
+    assert_eq!(
+        strings(&lat["state_names"]),
+        ["beta_rad", "phi_rad", "p_rps", "r_rps"]
+    );
     let mode_names: Vec<&str> = lat["modes"]
         .as_array()
         .unwrap()
@@ -293,7 +229,7 @@ fn simulate_writes_the_documented_csv_and_a_summary() {
     let sched = dir.join("doublet.csv");
     std::fs::write(&sched, "t_s,elevator_deg\n1,-2.7588\n2,1.2412\n3,-0.7588\n").unwrap();
     let csv = dir.join("flight.csv");
-    let out = acsim(&[
+    let out = succeeds(&[
         "simulate",
         "--aircraft",
         "f16",
@@ -308,11 +244,6 @@ fn simulate_writes_the_documented_csv_and_a_summary() {
         "--out",
         csv.to_str().unwrap(),
     ]);
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
     let summary = String::from_utf8_lossy(&out.stdout);
     assert!(
         summary.contains("flew 10.000 s") && summary.contains("1001 rows"),

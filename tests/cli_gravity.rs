@@ -128,30 +128,12 @@ fn fails_with(args: &[&str], arg: &str) {
 
 #[test]
 fn bad_input_is_a_one_line_error_with_exit_code_2() {
-    fails_with(
-        &["gravity", "--lat-deg", "95", "--alt-ft", "0"],
-        "--lat-deg",
-    );
-    fails_with(
-        &["gravity", "--lat-deg", "-90.5", "--alt-ft", "0"],
-        "--lat-deg",
-    );
-    fails_with(
-        &["gravity", "--lat-deg", "NaN", "--alt-ft", "0"],
-        "--lat-deg",
-    );
-    fails_with(
-        &["gravity", "--lat-deg", "north", "--alt-ft", "0"],
-        "--lat-deg",
-    );
+    for lat in ["95", "-90.5", "NaN", "north"] {
+        fails_with(&["gravity", "--lat-deg", lat, "--alt-ft", "0"], "--lat-deg");
+    }
     fails_with(&["gravity", "--alt-ft", "0", "--json"], "--lat-deg");
     fails_with(&["gravity", "--lat-deg", "10", "--json"], "--alt-ft");
-    fails_with(
-        &["gravity", "--lat-deg", "10", "--alt-ft", "inf"],
-        "--alt-ft",
-    );
-    fails_with(
-        &["gravity", "--lat-deg", "10", "--alt-ft", "-2e7"],
-        "--alt-ft",
-    );
+    for alt in ["inf", "-2e7"] {
+        fails_with(&["gravity", "--lat-deg", "10", "--alt-ft", alt], "--alt-ft");
+    }
 }

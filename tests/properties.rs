@@ -73,6 +73,20 @@ fn is_non_finite<T>(r: &Result<T, ModelError>, kind: &str, name: &str) -> bool {
         if *k == kind && *n == name && !value.is_finite())
 }
 
+/// The derivative at `(x, u)` evaluates, and its state derivative and outputs are finite.
+fn finite_derivatives<A: Aircraft>(ac: &A, x: &A::State, u: &A::Controls) -> Result<(), String> {
+    let d = ac
+        .derivatives(x, u)
+        .map_err(|e| format!("{e:?} at x = {x:?}, u = {u:?}"))?;
+    if !all_finite(d.state_dot.as_slice()) {
+        return Err(format!("state_dot {:?}", d.state_dot));
+    }
+    if !all_finite(d.outputs.as_slice()) {
+        return Err(format!("outputs {:?}", d.outputs));
+    }
+    Ok(())
+}
+
 /// Set F-16 state `i` to `v` and check the derivative is `ModelError::OutOfDomain` naming
 /// that state and value.
 fn out_of_domain(mut x: F16State, u: F16Controls, i: usize, v: f64) -> Result<(), String> {
@@ -123,11 +137,8 @@ proptest! {
         xcg in 0.2..0.45f64,
     ) {
         let ac = F16::new().with_xcg(xcg).unwrap();
-        let d = ac.derivatives(&x, &u);
-        prop_assert!(d.is_ok(), "{:?} at x = {:?}, u = {:?}", d, x, u);
-        let d = d.unwrap();
-        prop_assert!(all_finite(&d.state_dot), "state_dot {:?}", d.state_dot);
-        prop_assert!(all_finite(&d.outputs), "outputs {:?}", d.outputs);
+        let r = finite_derivatives(&ac, &x, &u);
+        prop_assert!(r.is_ok(), "{}", r.unwrap_err());
     }
 
     #[test]
@@ -139,11 +150,8 @@ proptest! {
     ) {
         let config = if landing { TransportConfig::Landing } else { TransportConfig::Clean };
         let ac = Transport::new().with_config(config).with_xcg(xcg).unwrap();
-        let d = ac.derivatives(&x, &u);
-        prop_assert!(d.is_ok(), "{:?} at x = {:?}, u = {:?}", d, x, u);
-        let d = d.unwrap();
-        prop_assert!(all_finite(&d.state_dot), "state_dot {:?}", d.state_dot);
-        prop_assert!(all_finite(&d.outputs), "outputs {:?}", d.outputs);
+        let r = finite_derivatives(&ac, &x, &u);
+        prop_assert!(r.is_ok(), "{}", r.unwrap_err());
     }
 
     /// Both aircraft: `i` picks one of the F-16's 17 inputs and one of the transport's 8.
