@@ -7,6 +7,7 @@ pub mod free_body;
 pub mod rigid_body;
 pub mod round_earth;
 pub mod sensors;
+pub mod trim_constraints;
 
 use crate::names::{self, Named, UnknownName};
 

@@ -8,6 +8,7 @@ pub mod actuators;
 pub mod aero;
 pub mod data;
 pub mod engine;
+mod trim;
 
 use std::sync::Arc;
 

@@ -6,6 +6,7 @@
 //! [`Transport::with_config`]) and the controls are throttle and elevator only.
 
 pub mod data;
+mod trim;
 
 use crate::model::partition::Partition;
 use crate::model::pose::PoseSource;

@@ -3,8 +3,8 @@
 //! Unknowns: throttle, elevator, α. θ = α + γ; q = 0 (or the pull-up rate). The residual is
 //! `[VṪ, 10 α̇, √10 q̇]`, the book's weighting.
 
-use super::{Trim, TrimError, TrimKind, TrimTarget};
-use crate::aircraft::transport::{idx, Transport, TransportControls, TransportState};
+use super::{idx, Transport, TransportControls, TransportState};
+use crate::model::trim::{Trim, TrimError, TrimKind, TrimTarget};
 
 const UNKNOWNS: [&str; 3] = ["throttle", "elevator_deg", "alpha_rad"];
 const SCALES: [f64; 3] = [0.1, 1.0, 0.05];

@@ -7,12 +7,12 @@
 //! R = ψ̇ cos θ cos φ. The engine sits at its equilibrium power, POW = TGEAR(throttle).
 //! The residual is the book's cost `VṪ² + 100(α̇² + β̇²) + 10(ṗ² + q̇² + ṙ²)`, as a vector.
 
-use super::constraints::{bank_for_turn, pitch_for_climb};
-use super::{Trim, TrimError, TrimKind, TrimTarget};
-use crate::aircraft::f16_model::engine::commanded_power_pct;
-use crate::aircraft::f16_model::{ctrl, F16Controls, F16State, F16, MIN_ALT_FT, POWER};
+use super::engine::commanded_power_pct;
+use super::{ctrl, F16Controls, F16State, F16, MIN_ALT_FT, POWER};
 use crate::dynamics::rigid_body::idx;
+use crate::dynamics::trim_constraints::{bank_for_turn, pitch_for_climb};
 use crate::model::aircraft::{Aircraft, EnvelopeLimit};
+use crate::model::trim::{Trim, TrimError, TrimKind, TrimTarget};
 
 const UNKNOWNS: [&str; 6] = [
     "throttle",
