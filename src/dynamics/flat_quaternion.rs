@@ -233,12 +233,7 @@ impl<A: Airframe> Aircraft for FlatQuaternion<A> {
         let loads = self.airframe.loads(&air, u)?;
         let mp = self.airframe.mass_properties();
         let g = mp.g_fps2;
-        let rm = mp.inv_mass_per_slug;
-        let f = [
-            rm * loads.fm.fx_lbf,
-            rm * loads.fm.fy_lbf,
-            rm * loads.fm.fz_lbf,
-        ];
+        let f = loads.specific_force_fps2(mp);
         // Gravity in body axes: B · [0, 0, g] (third column of B).
         let gb = [g * b[0][2], g * b[1][2], g * b[2][2]];
         let [p, qr, r] = pqr;
@@ -266,17 +261,9 @@ impl<A: Airframe> Aircraft for FlatQuaternion<A> {
         let an_pilot =
             normal_load_factor_at_g(f[2], pqr, omega_dot, self.airframe.pilot_station_ft(), g);
         let (phi, theta, psi) = q.to_euler_rad();
-        let outputs = [
-            -f[2] / g,
-            f[1] / g,
-            loads.mach,
-            loads.qbar_psf,
-            loads.thrust_lbf,
-            an_pilot,
-            phi,
-            theta,
-            psi,
-        ];
+        let mut outputs = [0.0; 9];
+        outputs[..6].copy_from_slice(&loads.outputs(f, g, an_pilot));
+        outputs[out::PHI..].copy_from_slice(&[phi, theta, psi]);
         Ok(Derivatives {
             state_dot: xd,
             outputs,

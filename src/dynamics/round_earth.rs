@@ -389,12 +389,7 @@ impl<A: Airframe> Aircraft for RoundEarth<A> {
         let k = self.kinematics(x)?;
         let (air, loads) = self.loads(x, &k, u)?;
         let mp = self.airframe.mass_properties();
-        let rm = mp.inv_mass_per_slug;
-        let f = [
-            rm * loads.fm.fx_lbf,
-            rm * loads.fm.fy_lbf,
-            rm * loads.fm.fz_lbf,
-        ];
+        let f = loads.specific_force_fps2(mp);
 
         let we = self.earth_rate_rps();
         let omega_e = [0.0, 0.0, we];
@@ -432,12 +427,13 @@ impl<A: Airframe> Aircraft for RoundEarth<A> {
         let g0 = mp.g_fps2;
         let an_pilot =
             normal_load_factor_at_g(f[2], w, w_dot, self.airframe.pilot_station_ft(), g0);
+        let [an, alat, mach, qbar, thrust, an_pilot] = loads.outputs(f, g0, an_pilot);
         let outputs = [
-            -f[2] / g0,
-            f[1] / g0,
-            loads.mach,
-            loads.qbar_psf,
-            loads.thrust_lbf,
+            an,
+            alat,
+            mach,
+            qbar,
+            thrust,
             an_pilot,
             air.vt_fps,
             air.alpha_rad,

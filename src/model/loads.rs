@@ -81,6 +81,34 @@ pub struct Loads {
     pub thrust_lbf: f64,
 }
 
+impl Loads {
+    /// The specific force (force per unit mass, gravity excluded) in body axes, ft/s²: what
+    /// an accelerometer at the c.g. senses.
+    #[inline]
+    pub fn specific_force_fps2(&self, mp: &MassProperties) -> [f64; 3] {
+        let rm = mp.inv_mass_per_slug;
+        [
+            rm * self.fm.fx_lbf,
+            rm * self.fm.fy_lbf,
+            rm * self.fm.fz_lbf,
+        ]
+    }
+
+    /// The six outputs of [`LOADS_OUTPUT_INFO`]: AN = −a_z/g and ALAT = a_y/g from the
+    /// specific force `a_fps2`, then Mach, q̄, thrust, and the pilot-station load factor.
+    #[inline]
+    pub fn outputs(&self, a_fps2: [f64; 3], g_fps2: f64, an_pilot_g: f64) -> [f64; 6] {
+        [
+            -a_fps2[2] / g_fps2,
+            a_fps2[1] / g_fps2,
+            self.mach,
+            self.qbar_psf,
+            self.thrust_lbf,
+            an_pilot_g,
+        ]
+    }
+}
+
 /// The outputs every set of equations of motion reports for an airframe, in this order: the
 /// book's five (AN, ALAT from the specific force; Mach, q̄, thrust from the [`Loads`]), then
 /// the pilot-station load factor ([`crate::dynamics::sensors`]).

@@ -399,14 +399,7 @@ impl Aircraft for F16 {
             self.pilot_station_ft,
             g,
         );
-        let outputs = [
-            -rb.az_fps2 / g,
-            rb.ay_fps2 / g,
-            loads.mach,
-            loads.qbar_psf,
-            loads.thrust_lbf,
-            an_pilot,
-        ];
+        let outputs = loads.outputs([0.0, rb.ay_fps2, rb.az_fps2], g, an_pilot);
         Ok(Derivatives {
             state_dot: xd,
             outputs,
