@@ -263,40 +263,27 @@ fn mass_properties(d: &F16Data, form: InertiaForm) -> MassProperties {
 
 fn envelope(d: &F16Data) -> [EnvelopeLimit; 6] {
     let e = &d.envelope;
-    let lim = |var, name, r: [f64; 2], scale: f64| EnvelopeLimit {
-        var,
-        name,
-        min: r[0] * scale,
-        max: r[1] * scale,
-    };
     let rad = 1.0 / RTOD;
+    // The file gives the angles in degrees; the limits are on the states, in radians.
+    let state = |i: usize, r: [f64; 2]| EnvelopeLimit {
+        var: VarKind::State(i),
+        name: STATE_INFO[i].name,
+        min: r[0] * rad,
+        max: r[1] * rad,
+    };
+    let control = |i: usize, r: [f64; 2]| EnvelopeLimit {
+        var: VarKind::Control(i),
+        name: CONTROL_INFO[i].name,
+        min: r[0],
+        max: r[1],
+    };
     [
-        lim(VarKind::State(idx::ALPHA), "alpha_rad", e.alpha_deg, rad),
-        lim(VarKind::State(idx::BETA), "beta_rad", e.beta_deg, rad),
-        lim(
-            VarKind::Control(ctrl::THROTTLE),
-            "throttle",
-            e.throttle,
-            1.0,
-        ),
-        lim(
-            VarKind::Control(ctrl::ELEVATOR),
-            "elevator_deg",
-            e.elevator_deg,
-            1.0,
-        ),
-        lim(
-            VarKind::Control(ctrl::AILERON),
-            "aileron_deg",
-            e.aileron_deg,
-            1.0,
-        ),
-        lim(
-            VarKind::Control(ctrl::RUDDER),
-            "rudder_deg",
-            e.rudder_deg,
-            1.0,
-        ),
+        state(idx::ALPHA, e.alpha_deg),
+        state(idx::BETA, e.beta_deg),
+        control(ctrl::THROTTLE, e.throttle),
+        control(ctrl::ELEVATOR, e.elevator_deg),
+        control(ctrl::AILERON, e.aileron_deg),
+        control(ctrl::RUDDER, e.rudder_deg),
     ]
 }
 
