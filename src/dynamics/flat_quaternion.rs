@@ -20,29 +20,27 @@ use crate::model::airframe::Airframe;
 use crate::model::loads::LOADS_OUTPUT_INFO as LOADS_OUT;
 use crate::model::pose::PoseSource;
 
-/// State indices of [`FlatQuaternion`].
+/// State indices of [`FlatQuaternion`]: the Euler form's ([`euler_idx`]) with the four
+/// quaternion components in place of φ, θ, ψ, so everything after the attitude sits one
+/// place later.
 pub mod idx {
-    /// True airspeed (relative to the steady air mass), ft/s.
-    pub const VT: usize = 0;
-    /// Angle of attack, rad.
-    pub const ALPHA: usize = 1;
-    /// Sideslip, rad.
-    pub const BETA: usize = 2;
+    use super::euler_idx as e;
+    pub use e::{ALPHA, BETA, VT};
     /// Attitude quaternion NED → body, scalar part (the book's q0); q1..q3 follow.
-    pub const Q0: usize = 3;
+    pub const Q0: usize = e::PHI;
     /// Body roll rate, rad/s.
-    pub const P: usize = 7;
+    pub const P: usize = e::P + 1;
     /// Body pitch rate, rad/s.
-    pub const Q: usize = 8;
+    pub const Q: usize = e::Q + 1;
     /// Body yaw rate, rad/s.
-    pub const R: usize = 9;
+    pub const R: usize = e::R + 1;
     /// North position, ft.
-    pub const NORTH: usize = 10;
+    pub const NORTH: usize = e::NORTH + 1;
     /// East position, ft.
-    pub const EAST: usize = 11;
+    pub const EAST: usize = e::EAST + 1;
     /// Altitude (positive up), ft.
-    pub const ALT: usize = 12;
-    /// Engine power state, %.
+    pub const ALT: usize = e::ALT + 1;
+    /// Engine power state, % (after the 13 rigid-body states).
     pub const POWER: usize = 13;
 }
 
@@ -268,5 +266,31 @@ impl<A: Airframe> Aircraft for FlatQuaternion<A> {
             state_dot: xd,
             outputs,
         })
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_indices_name_the_state_table() {
+        let at = |i: usize| STATE_INFO[i].name;
+        let named = [
+            (idx::VT, "vt_fps"),
+            (idx::ALPHA, "alpha_rad"),
+            (idx::BETA, "beta_rad"),
+            (idx::Q0, "quat0"),
+            (idx::P, "p_rps"),
+            (idx::Q, "q_rps"),
+            (idx::R, "r_rps"),
+            (idx::NORTH, "north_ft"),
+            (idx::EAST, "east_ft"),
+            (idx::ALT, "alt_ft"),
+            (idx::POWER, "power_pct"),
+        ];
+        for (i, name) in named {
+            assert_eq!(at(i), name);
+        }
     }
 }
