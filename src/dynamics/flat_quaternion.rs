@@ -17,7 +17,7 @@ use crate::model::aircraft::{
     check_finite, check_open_domain, var, Aircraft, Derivatives, VarInfo, VarKind,
 };
 use crate::model::airframe::Airframe;
-use crate::model::loads::LOADS_OUTPUT_INFO as LOADS_OUT;
+use crate::model::loads::loads_then;
 use crate::model::pose::PoseSource;
 
 /// State indices of [`FlatQuaternion`]: the Euler form's ([`euler_idx`]) with the four
@@ -78,13 +78,7 @@ pub const STATE_INFO: [VarInfo; 14] = [
 ];
 
 /// The outputs: the airframe's six ([`LOADS_OUTPUT_INFO`](crate::model::loads::LOADS_OUTPUT_INFO)), then the Euler angles.
-pub const OUTPUT_INFO: [VarInfo; 9] = [
-    LOADS_OUT[0],
-    LOADS_OUT[1],
-    LOADS_OUT[2],
-    LOADS_OUT[3],
-    LOADS_OUT[4],
-    LOADS_OUT[5],
+pub const OUTPUT_INFO: [VarInfo; 9] = loads_then(&[
     var("phi_rad", "rad", "roll angle (Euler, from the quaternion)"),
     var(
         "theta_rad",
@@ -92,7 +86,7 @@ pub const OUTPUT_INFO: [VarInfo; 9] = [
         "pitch angle (Euler, from the quaternion)",
     ),
     var("psi_rad", "rad", "yaw angle (Euler, from the quaternion)"),
-];
+]);
 
 /// An [`Airframe`] flown by the flat-Earth equations with quaternion attitude.
 #[derive(Debug, Clone)]

@@ -32,8 +32,8 @@ use crate::model::aircraft::{
     check_finite, check_open_domain, var, Aircraft, Derivatives, EnvelopeLimit, VarInfo, VarKind,
 };
 use crate::model::airframe::Airframe;
+use crate::model::loads::loads_then;
 use crate::model::loads::Loads;
-use crate::model::loads::LOADS_OUTPUT_INFO as LOADS_OUT;
 use crate::model::pose::PoseSource;
 
 /// State indices of [`RoundEarth`].
@@ -103,13 +103,7 @@ pub const STATE_INFO: [VarInfo; 15] = [
 ];
 
 /// The outputs.
-pub const OUTPUT_INFO: [VarInfo; 18] = [
-    LOADS_OUT[0],
-    LOADS_OUT[1],
-    LOADS_OUT[2],
-    LOADS_OUT[3],
-    LOADS_OUT[4],
-    LOADS_OUT[5],
+pub const OUTPUT_INFO: [VarInfo; 18] = loads_then(&[
     var("vt_fps", "ft/s", "airspeed (relative to the local air)"),
     var("alpha_rad", "rad", "angle of attack"),
     var("beta_rad", "rad", "sideslip angle"),
@@ -126,7 +120,7 @@ pub const OUTPUT_INFO: [VarInfo; 18] = [
     var("phi_rad", "rad", "roll angle relative to local NED"),
     var("theta_rad", "rad", "pitch angle relative to local NED"),
     var("psi_rad", "rad", "yaw angle relative to local NED"),
-];
+]);
 
 /// Which of the round-Earth terms to include: all of them for flight, fewer in tests that
 /// attribute the difference from the flat-Earth model to each term.

@@ -129,6 +129,26 @@ pub const LOADS_OUTPUT_INFO: [VarInfo; 6] = [
     ),
 ];
 
+/// An output table of `N` rows: [`LOADS_OUTPUT_INFO`], then `rest` (the equations' own
+/// outputs). Evaluated at compile time; `N` must be `6 + rest.len()`.
+pub const fn loads_then<const N: usize>(rest: &[VarInfo]) -> [VarInfo; N] {
+    assert!(
+        N == LOADS_OUTPUT_INFO.len() + rest.len(),
+        "N = 6 + rest.len()"
+    );
+    let mut out = [LOADS_OUTPUT_INFO[0]; N];
+    let mut i = 0;
+    while i < N {
+        out[i] = if i < LOADS_OUTPUT_INFO.len() {
+            LOADS_OUTPUT_INFO[i]
+        } else {
+            rest[i - LOADS_OUTPUT_INFO.len()]
+        };
+        i += 1;
+    }
+    out
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
