@@ -168,23 +168,18 @@ proptest! {
         prop_assert!(tr.is_ok(), "transport: {}", tr.unwrap_err());
     }
 
+    /// VT ≤ 0 (the wind-axis equations divide by it) and altitude ≤ −10 000 ft (the book's
+    /// thrust-table index would leave its array, `MIN_ALT_FT`) are outside the domain.
     #[test]
-    fn f16_nonpositive_airspeed_is_out_of_domain(
+    fn f16_outside_the_equations_domain_is_out_of_domain(
         x in f16_state(),
         u in f16_controls(),
-        vt in prop_oneof![Just(0.0), Just(-0.0), -1000.0..0.0f64],
+        (i, v) in prop_oneof![
+            (Just(0usize), prop_oneof![Just(0.0), Just(-0.0), -1000.0..0.0f64]),
+            (Just(11usize), prop_oneof![Just(-10_000.0), -1e7..-10_000.0f64]),
+        ],
     ) {
-        let r = out_of_domain(x, u, 0, vt);
-        prop_assert!(r.is_ok(), "{}", r.unwrap_err());
-    }
-
-    #[test]
-    fn f16_altitude_at_or_below_minus_10000_ft_is_out_of_domain(
-        x in f16_state(),
-        u in f16_controls(),
-        alt in prop_oneof![Just(-10_000.0), -1e7..-10_000.0f64],
-    ) {
-        let r = out_of_domain(x, u, 11, alt);
+        let r = out_of_domain(x, u, i, v);
         prop_assert!(r.is_ok(), "{}", r.unwrap_err());
     }
 

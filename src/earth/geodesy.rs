@@ -15,7 +15,7 @@
 //! is more than ~1.5e5 ft from the Earth's centre (outside the evolute of the meridian
 //! ellipse, where the nearest ellipsoid point is unique); every altitude down to −a/2 is.
 
-use crate::math::vec3::cross;
+use crate::math::vec3::{add, cross, sub};
 use thiserror::Error;
 
 /// Gravitational constant times the Earth's mass, GM, ft³/s² (WGS-84, DESIGN §4.2).
@@ -205,14 +205,7 @@ pub fn ecef_to_eci_velocity(
     earth_angle_rad: f64,
 ) -> [f64; 3] {
     let w = cross(EARTH_RATE_VECTOR_RPS, p_ecef_ft);
-    ecef_to_eci(
-        [
-            v_ecef_fps[0] + w[0],
-            v_ecef_fps[1] + w[1],
-            v_ecef_fps[2] + w[2],
-        ],
-        earth_angle_rad,
-    )
+    ecef_to_eci(add(v_ecef_fps, w), earth_angle_rad)
 }
 
 /// Earth-relative velocity, ECEF components, ft/s, of a point at ECI position `p_eci_ft`
@@ -225,14 +218,7 @@ pub fn eci_to_ecef_velocity(
     earth_angle_rad: f64,
 ) -> [f64; 3] {
     let w = cross(EARTH_RATE_VECTOR_RPS, p_eci_ft);
-    eci_to_ecef(
-        [
-            v_eci_fps[0] - w[0],
-            v_eci_fps[1] - w[1],
-            v_eci_fps[2] - w[2],
-        ],
-        earth_angle_rad,
-    )
+    eci_to_ecef(sub(v_eci_fps, w), earth_angle_rad)
 }
 
 /// Geocentric latitude λ_c, rad, of the point at geodetic latitude φ and height h:

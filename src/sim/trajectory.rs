@@ -95,26 +95,22 @@ impl Trajectory {
 
     /// State vector of sample `k`.
     pub fn state(&self, k: usize) -> &[f64] {
-        let n = self.state_info.len();
-        &self.states[k * n..(k + 1) * n]
+        sample(&self.states, self.state_info.len(), k)
     }
 
     /// Control vector of sample `k`.
     pub fn control(&self, k: usize) -> &[f64] {
-        let n = self.control_info.len();
-        &self.controls[k * n..(k + 1) * n]
+        sample(&self.controls, self.control_info.len(), k)
     }
 
     /// Output vector of sample `k`.
     pub fn output(&self, k: usize) -> &[f64] {
-        let n = self.output_info.len();
-        &self.outputs[k * n..(k + 1) * n]
+        sample(&self.outputs, self.output_info.len(), k)
     }
 
     /// Surface positions of sample `k` (empty without actuators).
     pub fn surface(&self, k: usize) -> &[f64] {
-        let n = self.surface_names.len();
-        &self.surfaces[k * n..(k + 1) * n]
+        sample(&self.surfaces, self.surface_names.len(), k)
     }
 
     /// All column names in CSV order: `t_s`, states, controls, outputs, then the surface
@@ -171,4 +167,9 @@ impl Trajectory {
         }
         Ok(())
     }
+}
+
+/// Row `k` of a row-major block of `n` columns.
+fn sample(data: &[f64], n: usize, k: usize) -> &[f64] {
+    &data[k * n..(k + 1) * n]
 }
