@@ -11,13 +11,19 @@ fn trimmed(vt: f64, alt: f64) -> (F16, TrimPoint<F16>) {
     (f16, tp)
 }
 
-#[test]
-fn surfaces_respect_the_books_position_and_rate_limits() {
-    let (f16, tp) = trimmed(600.0, 10000.0);
-    let mut sim = Simulation::new(f16, tp.state, tp.controls, 0.0, SimConfig::default())
+/// The F-16 trimmed at `vt`, `alt` flown through the book's servos, and its trim.
+fn servoed(vt: f64, alt: f64) -> (Simulation<F16>, TrimPoint<F16>) {
+    let (f16, tp) = trimmed(vt, alt);
+    let sim = Simulation::new(f16, tp.state, tp.controls, 0.0, SimConfig::default())
         .unwrap()
         .with_actuators(f16_actuators())
         .unwrap();
+    (sim, tp)
+}
+
+#[test]
+fn surfaces_respect_the_books_position_and_rate_limits() {
+    let (mut sim, tp) = servoed(600.0, 10000.0);
     // Command every surface far past its limit, then hard over the other way.
     let dt = 0.01;
     let limits = [F16_ELEVATOR, F16_AILERON, F16_RUDDER];
@@ -55,11 +61,7 @@ fn surfaces_respect_the_books_position_and_rate_limits() {
 
 #[test]
 fn a_small_step_follows_the_lag_20_2_over_s_plus_20_2() {
-    let (f16, tp) = trimmed(600.0, 10000.0);
-    let mut sim = Simulation::new(f16, tp.state, tp.controls, 0.0, SimConfig::default())
-        .unwrap()
-        .with_actuators(f16_actuators())
-        .unwrap();
+    let (mut sim, tp) = servoed(600.0, 10000.0);
     let mut u = tp.controls;
     u[1] += 1.0; // 1°: below the rate limit's knee (60°/s × τ = 2.97°)
     sim.set_controls(u).unwrap();
@@ -73,11 +75,7 @@ fn a_small_step_follows_the_lag_20_2_over_s_plus_20_2() {
 
 #[test]
 fn the_trimmed_aircraft_with_actuators_stays_trimmed() {
-    let (f16, tp) = trimmed(502.0, 0.0);
-    let mut sim = Simulation::new(f16, tp.state, tp.controls, 0.0, SimConfig::default())
-        .unwrap()
-        .with_actuators(f16_actuators())
-        .unwrap();
+    let (mut sim, tp) = servoed(502.0, 0.0);
     for _ in 0..1000 {
         sim.step(0.01).unwrap();
     }

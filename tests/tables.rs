@@ -374,19 +374,24 @@ fn sign11(x: f64) -> f64 {
     }
 }
 
-/// The alpha index rule: S=0.2*ALPHA; K=INT(S); clamps; DA=S-K; L=K+INT(SIGN(1.1,DA)).
-fn book_alpha(alpha: f64) -> (i64, i64, f64) {
-    let s = 0.2 * alpha;
+/// The listing's index rule for a scaled input S: K = INT(S), clamped by
+/// `IF (K .LE. lo) K = lo + 1` and `IF (K .GE. hi) K = hi - 1`; DA = S - K;
+/// L = K + INT(SIGN(1.1, DA)). Returns (K, L, DA).
+fn book_index(s: f64, lo: i64, hi: i64) -> (i64, i64, f64) {
     let mut k = trunc(s);
-    if k <= -2 {
-        k = -1;
+    if k <= lo {
+        k = lo + 1;
     }
-    if k >= 9 {
-        k = 8;
+    if k >= hi {
+        k = hi - 1;
     }
-    let da = s - k as f64;
-    let l = k + trunc(sign11(da));
-    (k, l, da)
+    let d = s - k as f64;
+    (k, k + trunc(sign11(d)), d)
+}
+
+/// The alpha index rule: S = 0.2*ALPHA, K clamped to -1..8.
+fn book_alpha(alpha: f64) -> (i64, i64, f64) {
+    book_index(0.2 * alpha, -2, 9)
 }
 
 /// The book's two-way interpolation V=T+|DA|*(A(L,M)-T) ..., with A(k, m) = values[m][k]
@@ -406,35 +411,15 @@ fn book_2d(
     v + (w - v) * dm.abs()
 }
 
-/// Function CX(ALPHA, EL) of the listing.
+/// Function CX(ALPHA, EL) of the listing: S = EL/12, M clamped to -1..1.
 fn book_cx(a: &[Vec<f64>], alpha: f64, el: f64) -> f64 {
-    let s = el / 12.0;
-    let mut m = trunc(s);
-    if m <= -2 {
-        m = -1;
-    }
-    if m >= 2 {
-        m = 1;
-    }
-    let de = s - m as f64;
-    let n = m + trunc(sign11(de));
-    book_2d(a, book_alpha(alpha), (m, n, de), 2, 2)
+    book_2d(a, book_alpha(alpha), book_index(el / 12.0, -2, 2), 2, 2)
 }
 
 /// Function DLDA(ALPHA, BETA) of the listing (with the `<=` clamp the reference data set
-/// documents).
+/// documents): S = 0.1*BETA, M clamped to -2..2.
 fn book_dlda(a: &[Vec<f64>], alpha: f64, beta: f64) -> f64 {
-    let s = 0.1 * beta;
-    let mut m = trunc(s);
-    if m <= -3 {
-        m = -2;
-    }
-    if m >= 3 {
-        m = 2;
-    }
-    let db = s - m as f64;
-    let n = m + trunc(sign11(db));
-    book_2d(a, book_alpha(alpha), (m, n, db), 2, 3)
+    book_2d(a, book_alpha(alpha), book_index(0.1 * beta, -3, 3), 2, 3)
 }
 
 /// A dense grid from `lo` to `hi` (both included) that also hits every multiple of `step`.
@@ -453,19 +438,22 @@ fn dense(lo: f64, hi: f64, step: f64, exact_step: f64) -> Vec<f64> {
     v
 }
 
-#[test]
-fn cx_equals_the_books_index_formula_on_a_dense_grid() {
-    let r = reference();
-    let a = matrix(&r["tables"]["CX"]["values"]);
-    let data = F16Data::embedded();
+/// `got` equals the book's index formula `want` to 1e-12 at over 50 000 points of a dense
+/// grid in α (−25…62°, step 0.173°) and a second input `other` = (lo, hi, step, breakpoint
+/// spacing), each grid also holding every breakpoint.
+fn agrees_on_a_dense_grid(
+    name: &str,
+    other: (f64, f64, f64, f64),
+    want: impl Fn(f64, f64) -> f64,
+    got: impl Fn(f64, f64) -> f64,
+) {
     let mut n = 0;
     for alpha in dense(-25.0, 62.0, 0.173, 5.0) {
-        for el in dense(-45.0, 45.0, 0.611, 12.0) {
-            let want = book_cx(&a, alpha, el);
-            let got = data.cx.eval_2d(el, alpha);
+        for y in dense(other.0, other.1, other.2, other.3) {
+            let (w, g) = (want(alpha, y), got(alpha, y));
             assert!(
-                (got - want).abs() <= 1e-12,
-                "CX(alpha {alpha}, el {el}) = {got}, book formula {want}"
+                (g - w).abs() <= 1e-12,
+                "{name}(alpha {alpha}, {y}) = {g}, book formula {w}"
             );
             n += 1;
         }
@@ -474,23 +462,27 @@ fn cx_equals_the_books_index_formula_on_a_dense_grid() {
 }
 
 #[test]
-fn dlda_equals_the_books_index_formula_on_a_dense_grid() {
-    let r = reference();
-    let a = matrix(&r["tables"]["DLDA"]["values"]);
+fn cx_equals_the_books_index_formula_on_a_dense_grid() {
+    let a = matrix(&reference()["tables"]["CX"]["values"]);
     let data = F16Data::embedded();
-    let mut n = 0;
-    for alpha in dense(-25.0, 62.0, 0.173, 5.0) {
-        for beta in dense(-55.0, 55.0, 0.457, 10.0) {
-            let want = book_dlda(&a, alpha, beta);
-            let got = data.dlda.eval_2d(beta, alpha);
-            assert!(
-                (got - want).abs() <= 1e-12,
-                "DLDA(alpha {alpha}, beta {beta}) = {got}, book formula {want}"
-            );
-            n += 1;
-        }
-    }
-    assert!(n > 50_000, "{n} points");
+    agrees_on_a_dense_grid(
+        "CX (alpha, elevator)",
+        (-45.0, 45.0, 0.611, 12.0),
+        |alpha, el| book_cx(&a, alpha, el),
+        |alpha, el| data.cx.eval_2d(el, alpha),
+    );
+}
+
+#[test]
+fn dlda_equals_the_books_index_formula_on_a_dense_grid() {
+    let a = matrix(&reference()["tables"]["DLDA"]["values"]);
+    let data = F16Data::embedded();
+    agrees_on_a_dense_grid(
+        "DLDA (alpha, beta)",
+        (-55.0, 55.0, 0.457, 10.0),
+        |alpha, beta| book_dlda(&a, alpha, beta),
+        |alpha, beta| data.dlda.eval_2d(beta, alpha),
+    );
 }
 
 // ----- through the model -----
