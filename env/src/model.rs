@@ -7,7 +7,7 @@
 use acsim::f16_model::{CONTROL_INFO, OUTPUT_INFO, STATE_INFO};
 use acsim::linearize;
 use acsim::{Aircraft, TrimKind, TrimOptions, TrimPoint, TrimTarget, VarInfo, F16};
-use numpy::{PyArray1, PyArray2, PyReadonlyArray1};
+use numpy::{PyArray1, PyArray2, PyReadonlyArray1, ToPyArray};
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
 
@@ -29,16 +29,6 @@ pub fn fixed_slice<const N: usize>(what: &str, s: &[f64]) -> Result<[f64; N]> {
 /// The names of a variable table.
 pub fn names(info: &[VarInfo]) -> Vec<&'static str> {
     info.iter().map(|v| v.name).collect()
-}
-
-fn matrix<'py>(py: Python<'py>, m: &nalgebra::DMatrix<f64>) -> Bound<'py, PyArray2<f64>> {
-    let rows: Vec<Vec<f64>> = (0..m.nrows())
-        .map(|i| (0..m.ncols()).map(|j| m[(i, j)]).collect())
-        .collect();
-    if rows.is_empty() {
-        return PyArray2::zeros(py, [0, m.ncols()], false);
-    }
-    PyArray2::from_vec2(py, &rows).expect("rows of equal length")
 }
 
 /// The Stevens & Lewis nonlinear F-16 (13 states, 4 controls, 6 outputs).
@@ -231,22 +221,22 @@ impl PyLinearModel {
     /// A (n × n).
     #[getter]
     fn a<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray2<f64>> {
-        matrix(py, &self.inner.a)
+        self.inner.a.to_pyarray(py)
     }
     /// B (n × m).
     #[getter]
     fn b<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray2<f64>> {
-        matrix(py, &self.inner.b)
+        self.inner.b.to_pyarray(py)
     }
     /// C (p × n).
     #[getter]
     fn c<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray2<f64>> {
-        matrix(py, &self.inner.c)
+        self.inner.c.to_pyarray(py)
     }
     /// D (p × m).
     #[getter]
     fn d<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray2<f64>> {
-        matrix(py, &self.inner.d)
+        self.inner.d.to_pyarray(py)
     }
     /// State names.
     #[getter]
