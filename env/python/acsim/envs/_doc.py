@@ -29,8 +29,8 @@ ACTION_SPACE = """
     *commands*: with ``actuators=True`` (the default) the elevator, aileron and rudder move
     through the book's servos — first-order lags 20.2/(s + 20.2) with rate limits 60, 80 and
     120 °/s and the position limits below (Stevens & Lewis Sec. 4.5; ``[actuators]`` in
-    ``data/f16.toml``); the throttle is direct (the engine has its own lag). ``info["surfaces"]`` has the
-    positions the aircraft sees.
+    ``data/f16.toml``); the throttle is direct (the engine has its own lag).
+    ``info["surfaces"]`` has the positions the aircraft sees.
 
     | Num | Action   | -1       | +1       | Unit | Sign convention (book)            |
     |-----|----------|----------|----------|------|-----------------------------------|
