@@ -554,10 +554,10 @@ impl<M: FmuModel> Slave for Instance<M> {
         let run = M::restore(&p, &s.image).map_err(bad)?;
         self.store = s.store.clone();
         self.machine = s.machine;
-        self.terminated = s.image.end.is_some();
+        self.terminated = s.image.sim.end.is_some();
         self.last_successful_time_s = run.time_s();
-        self.last_h_s = s.image.last_dt_s;
-        self.start_time_s = s.image.t0_s;
+        self.last_h_s = s.image.sim.last_dt_s;
+        self.start_time_s = s.image.sim.t0_s;
         self.run = Some(run);
         self.dirty = false;
         self.last_status = if self.terminated {

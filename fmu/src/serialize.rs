@@ -13,7 +13,7 @@
 //! Decoding checks every length against the bytes present, the checksum, the version and the
 //! GUID: garbage gives an error, never undefined behaviour.
 
-use acsim::{Event, EventKind};
+use acsim::{Event, EventKind, SimSnapshot};
 use thiserror::Error;
 
 use crate::fmi2::state_machine::State;
@@ -52,38 +52,43 @@ pub struct SavedState {
     pub image: Image,
 }
 
-/// The numeric image of a running model. An aircraft fills every field from its
-/// simulation's snapshot; a discrete controller uses `state` (its states), `trim` (its
-/// feed-forward), `t0_s`, `base_steps` (samples taken) and `last_dt_s` (its sample time) and
-/// leaves the rest empty.
+/// A simulation's snapshot with plain vectors: the numbers a saved state holds.
+pub type Snapshot = SimSnapshot<Vec<f64>, Vec<f64>>;
+
+/// The numeric image of a running model. An aircraft fills it from its simulation's
+/// snapshot; a discrete controller uses `trim` (its feed-forward) and, of `sim`, `state`
+/// (its states), `controls` (its outputs), `t0_s`, `base_t_s`, `base_steps` (samples taken)
+/// and `last_dt_s` (its sample time), and leaves the rest empty.
 #[derive(Debug, Clone, PartialEq, Default)]
 pub struct Image {
     /// The trimmed controls (aircraft) or the feed-forward (controller).
     pub trim: Vec<f64>,
-    /// The state vector.
-    pub state: Vec<f64>,
-    /// The controls (commands).
-    pub controls: Vec<f64>,
-    /// The control positions the aircraft sees (actuator states).
-    pub surfaces: Vec<f64>,
-    /// Start time, s.
-    pub t0_s: f64,
-    /// Time base, s.
-    pub base_t_s: f64,
-    /// Steps since the time base.
-    pub base_steps: u64,
-    /// Step size, s.
-    pub last_dt_s: f64,
-    /// Envelope mask.
-    pub outside_mask: u64,
-    /// End of flight.
-    pub end: Option<Event>,
-    /// RK45 step hint, s.
-    pub rk45_h_s: f64,
-    /// Events so far.
-    pub events: Vec<Event>,
-    /// The turbulence generator's state words, if turbulence is on.
-    pub turbulence_words: Option<Vec<u64>>,
+    /// The simulation's snapshot.
+    pub sim: Snapshot,
+}
+
+/// `snap` with its vectors converted: the state by `state`, the controls and the surfaces by
+/// `controls` (told which, `"controls"` or `"surfaces"`), e.g. between an aircraft's
+/// fixed-size vectors and a [`Snapshot`]'s. The first error stops the conversion.
+pub fn map_snapshot<S, C, S2, C2, E>(
+    snap: SimSnapshot<S, C>,
+    state: impl FnOnce(S) -> Result<S2, E>,
+    mut controls: impl FnMut(&'static str, C) -> Result<C2, E>,
+) -> Result<SimSnapshot<S2, C2>, E> {
+    Ok(SimSnapshot {
+        state: state(snap.state)?,
+        controls: controls("controls", snap.controls)?,
+        surfaces: controls("surfaces", snap.surfaces)?,
+        t0_s: snap.t0_s,
+        base_t_s: snap.base_t_s,
+        base_steps: snap.base_steps,
+        last_dt_s: snap.last_dt_s,
+        outside_mask: snap.outside_mask,
+        end: snap.end,
+        rk45_h_s: snap.rk45_h_s,
+        events: snap.events,
+        turbulence_words: snap.turbulence_words,
+    })
 }
 
 /// Why bytes could not be decoded (or a state not encoded).
@@ -367,8 +372,8 @@ impl SavedState {
                 }
             }
         }
-        let m = &self.image;
-        p.f64s(&m.trim);
+        p.f64s(&self.image.trim);
+        let m = &self.image.sim;
         p.f64s(&m.state);
         p.f64s(&m.controls);
         p.f64s(&m.surfaces);
@@ -515,18 +520,20 @@ impl SavedState {
             store,
             image: Image {
                 trim,
-                state,
-                controls,
-                surfaces,
-                t0_s,
-                base_t_s,
-                base_steps,
-                last_dt_s,
-                outside_mask,
-                end,
-                rk45_h_s,
-                events,
-                turbulence_words,
+                sim: SimSnapshot {
+                    state,
+                    controls,
+                    surfaces,
+                    t0_s,
+                    base_t_s,
+                    base_steps,
+                    last_dt_s,
+                    outside_mask,
+                    end,
+                    rk45_h_s,
+                    events,
+                    turbulence_words,
+                },
             },
         })
     }
@@ -549,29 +556,31 @@ mod tests {
             ],
             image: Image {
                 trim: vec![0.1, -2.0],
-                state: vec![500.0, 0.03],
-                controls: vec![0.1, -2.0],
-                surfaces: vec![0.1, -1.5],
-                turbulence_words: Some(vec![7, u64::MAX, 0]),
-                t0_s: 0.0,
-                base_t_s: 1.0,
-                base_steps: 7,
-                last_dt_s: 0.01,
-                outside_mask: 2,
-                end: Some(Event {
-                    t_s: 2.0,
-                    kind: EventKind::GroundContact { alt_ft: -1.0 },
-                }),
-                rk45_h_s: 0.01,
-                events: vec![Event {
-                    t_s: 1.5,
-                    kind: EventKind::EnvelopeExit {
-                        name: "alpha_rad",
-                        value: 1.0,
-                        min: -0.1,
-                        max: 0.7,
-                    },
-                }],
+                sim: SimSnapshot {
+                    state: vec![500.0, 0.03],
+                    controls: vec![0.1, -2.0],
+                    surfaces: vec![0.1, -1.5],
+                    turbulence_words: Some(vec![7, u64::MAX, 0]),
+                    t0_s: 0.0,
+                    base_t_s: 1.0,
+                    base_steps: 7,
+                    last_dt_s: 0.01,
+                    outside_mask: 2,
+                    end: Some(Event {
+                        t_s: 2.0,
+                        kind: EventKind::GroundContact { alt_ft: -1.0 },
+                    }),
+                    rk45_h_s: 0.01,
+                    events: vec![Event {
+                        t_s: 1.5,
+                        kind: EventKind::EnvelopeExit {
+                            name: "alpha_rad",
+                            value: 1.0,
+                            min: -0.1,
+                            max: 0.7,
+                        },
+                    }],
+                },
             },
         }
     }

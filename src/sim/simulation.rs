@@ -126,7 +126,7 @@ impl fmt::Display for Event {
 
 /// Everything that defines a simulation's evolution besides its aircraft and config: the
 /// plain-data image used to save and restore it (FMU state, serialization, env resets).
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone, PartialEq, Default)]
 pub struct SimSnapshot<S, C> {
     /// State vector.
     pub state: S,

@@ -1,8 +1,10 @@
 //! An aircraft as an FMU model: the core's `Simulation` flown from the variable table
 //! (trim at start, actuators, wind, turbulence, stepping, recording, saved images).
 
-use acsim::turbulence::{Dryden, Severity};
-use acsim::{Derivatives, SimSnapshot, Simulation, StateVector, StepStatus};
+use core::convert::Infallible;
+
+use acsim::flight::{equip, FlightError, FlightSpec, Start};
+use acsim::{Derivatives, Simulation, StateVector, StepStatus};
 
 use super::fmu_aircraft::FmuAircraft;
 use super::table::{AircraftBinding, AircraftParam};
@@ -11,7 +13,7 @@ use crate::fmi2::ffi::Fmi2Status;
 use crate::fmi2::logger::{Category, Logger};
 use crate::model::{FmuModel, Params, Stepped};
 use crate::model_description::Model;
-use crate::serialize::{Image, Value};
+use crate::serialize::{map_snapshot, Image, Value};
 use crate::variables::Variable;
 
 /// The stored values of an aircraft FMU.
@@ -72,19 +74,45 @@ fn store_controls<A: FmuAircraft>(p: &P, input_vr: &[usize]) -> A::Controls {
     u
 }
 
-/// Put the parameter-selected actuators and turbulence on a new simulation.
-fn equip<A: FmuAircraft>(sim: &mut Simulation<A>, p: &P) -> Result<(), String> {
-    if p.bool(AircraftParam::Actuators) {
-        let act = sim.aircraft().actuators();
-        sim.set_actuators(act).map_err(|e| e.to_string())?;
+/// The flight setup the parameters describe, as the core's plain-data spec: the
+/// actuators, the turbulence and its seed, the simulation settings, the wind and the start
+/// `(x, u)` at `t0_s` (in `A`'s own state form). The FMU makes its aircraft (of the static
+/// type `A`), wind and start itself — trim failures in its own words, inputs the master set
+/// replacing the trimmed controls — and builds the simulation with the core's `equip`.
+fn flight_spec<A: FmuAircraft>(p: &P, x: &A::State, u: &A::Controls, t0_s: f64) -> FlightSpec {
+    FlightSpec {
+        equations: A::EQUATIONS,
+        wind_ned_fps: Some(store_wind(p)),
+        actuators: p.bool(AircraftParam::Actuators),
+        turbulence: p.severity(),
+        // The parameter is an fmi2Integer: its 32 bits, as an unsigned seed.
+        seed: p.int(AircraftParam::TurbulenceSeed) as u32 as u64,
+        config: p.sim_config(),
+        lat_deg: p.real(AircraftParam::Lat),
+        lon_deg: p.real(AircraftParam::Lon),
+        t0_s,
+        ..FlightSpec::new(Start::State {
+            state: x.as_slice().to_vec(),
+            controls: u.as_slice().to_vec(),
+        })
     }
-    let severity = p.severity();
-    if let (Some(span), true) = (sim.aircraft().span_ft(), severity != Severity::None) {
-        let seed = p.int(AircraftParam::TurbulenceSeed) as u32 as u64;
-        let d = Dryden::new(severity, span, seed).map_err(|e| e.to_string())?;
-        sim.set_turbulence(Some(d)).map_err(|e| e.to_string())?;
-    }
-    Ok(())
+}
+
+/// The simulation of `aircraft` from `(x, u)` at `t0_s`, equipped as the parameters ask
+/// (the core's `equip`).
+fn simulation<A: FmuAircraft>(
+    aircraft: A,
+    x: A::State,
+    u: A::Controls,
+    t0_s: f64,
+    p: &P,
+) -> Result<Simulation<A>, FlightError> {
+    equip(aircraft, x, u, &flight_spec::<A>(p, &x, &u, t0_s))
+}
+
+/// A fixed-size vector from the saved values `v` of `what`.
+fn vector<V: StateVector>(what: &str, v: &[f64]) -> Result<V, String> {
+    V::from_slice(v).ok_or_else(|| format!("{what} has {} values", v.len()))
 }
 
 impl<A: FmuAircraft> Flight<A> {
@@ -161,7 +189,6 @@ impl<A: FmuAircraft> FmuModel for Flight<A> {
         let aircraft = A::from_params(&p)
             .and_then(|a| a.with_wind(store_wind(&p)))
             .map_err(init)?;
-        let config = p.sim_config();
         let (state, trim) = if p.bool(AircraftParam::TrimAtStart) {
             aircraft.trimmed(&p).map_err(init)?
         } else {
@@ -176,9 +203,10 @@ impl<A: FmuAircraft> FmuModel for Flight<A> {
                 controls.as_mut_slice()[c] = p.real_at(vr);
             }
         }
-        let mut sim = Simulation::new(aircraft, state, controls, start_time_s, config)
-            .map_err(|e| init(format!("initial state: {e}")))?;
-        equip(&mut sim, &p).map_err(init)?;
+        let sim = simulation(aircraft, state, controls, start_time_s, &p).map_err(|e| match e {
+            FlightError::Sim(e) => init(format!("initial state: {e}")),
+            e => init(e.to_string()),
+        })?;
         for (c, &vr) in input_vr.iter().enumerate() {
             store[vr] = Some(Value::Real(controls.as_slice()[c]));
         }
@@ -311,50 +339,25 @@ impl<A: FmuAircraft> FmuModel for Flight<A> {
     }
 
     fn save(&self) -> Image {
+        let vec = |x: &[f64]| Ok::<_, Infallible>(x.to_vec());
         let snap = self.sim.snapshot();
+        let Ok(sim) = map_snapshot(snap, |x| vec(x.as_slice()), |_, u| vec(u.as_slice()));
         Image {
             trim: self.trim.as_slice().to_vec(),
-            state: snap.state.as_slice().to_vec(),
-            controls: snap.controls.as_slice().to_vec(),
-            surfaces: snap.surfaces.as_slice().to_vec(),
-            t0_s: snap.t0_s,
-            base_t_s: snap.base_t_s,
-            base_steps: snap.base_steps,
-            last_dt_s: snap.last_dt_s,
-            outside_mask: snap.outside_mask,
-            end: snap.end,
-            rk45_h_s: snap.rk45_h_s,
-            events: snap.events,
-            turbulence_words: snap.turbulence_words,
+            sim,
         }
     }
 
     fn restore(p: &P, s: &Image) -> Result<Self, String> {
-        let vec = |v: &[f64], what| format!("{what} has {} values", v.len());
-        let state = A::State::from_slice(&s.state).ok_or_else(|| vec(&s.state, "state"))?;
-        let controls =
-            A::Controls::from_slice(&s.controls).ok_or_else(|| vec(&s.controls, "controls"))?;
-        let surfaces =
-            A::Controls::from_slice(&s.surfaces).ok_or_else(|| vec(&s.surfaces, "surfaces"))?;
-        let trim = A::Controls::from_slice(&s.trim).ok_or_else(|| vec(&s.trim, "trim"))?;
+        let snap = map_snapshot(
+            s.sim.clone(),
+            |x| vector::<A::State>("state", &x),
+            |what, u| vector::<A::Controls>(what, &u),
+        )?;
+        let trim = vector::<A::Controls>("trim", &s.trim)?;
         let aircraft = A::from_params(p).and_then(|a| a.with_wind(store_wind(p)))?;
-        let mut sim = Simulation::new(aircraft, state, controls, s.t0_s, p.sim_config())
+        let mut sim = simulation(aircraft, snap.state, snap.controls, snap.t0_s, p)
             .map_err(|e| e.to_string())?;
-        equip(&mut sim, p)?;
-        let snap = SimSnapshot {
-            state,
-            controls,
-            surfaces,
-            t0_s: s.t0_s,
-            base_t_s: s.base_t_s,
-            base_steps: s.base_steps,
-            last_dt_s: s.last_dt_s,
-            outside_mask: s.outside_mask,
-            end: s.end.clone(),
-            rk45_h_s: s.rk45_h_s,
-            events: s.events.clone(),
-            turbulence_words: s.turbulence_words.clone(),
-        };
         sim.restore(&snap).map_err(|e| e.to_string())?;
         Ok(Flight {
             input_vr: input_vrs::<A>(),

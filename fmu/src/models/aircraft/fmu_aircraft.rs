@@ -1,7 +1,7 @@
 //! The aircraft an FMU can fly ([`FmuAircraft`]): the F-16, the transport and the F-16 over
 //! the round Earth, each with its model and how the parameters make it, trim it and start it.
 
-use acsim::actuator::Actuator;
+use acsim::dynamics::Equations;
 use acsim::round_earth::RoundEarth;
 use acsim::trim::{Trim, TrimOptions};
 use acsim::{Aircraft, InertiaForm, Transport, TransportConfig, F16};
@@ -25,6 +25,8 @@ fn trim_at<A: Trim>(a: &A, p: &Params<AircraftBinding>) -> Result<(A::State, A::
 /// An aircraft the FMU can fly: its model, and how parameters make the aircraft, its trim
 /// and its untrimmed initial state.
 pub trait FmuAircraft: Aircraft + 'static {
+    /// The equations of motion it flies.
+    const EQUATIONS: Equations;
     /// The model (variable table, GUID, description).
     fn model() -> &'static Model<AircraftBinding>;
     /// The aircraft for the parameters.
@@ -36,17 +38,10 @@ pub trait FmuAircraft: Aircraft + 'static {
         -> Result<(Self::State, Self::Controls), String>;
     /// The same aircraft in a steady wind `[north, east, down]`, ft/s.
     fn with_wind(self, wind_ned_fps: [f64; 3]) -> Result<Self, String>;
-    /// The actuators selected by the `aircraft.actuators` parameter (none if it has none).
-    fn actuators(&self) -> Vec<Option<Actuator>> {
-        Vec::new()
-    }
-    /// The wingspan the Dryden angular gusts use, ft (`None`: no turbulence parameters).
-    fn span_ft(&self) -> Option<f64> {
-        None
-    }
 }
 
 impl FmuAircraft for F16 {
+    const EQUATIONS: Equations = Equations::FlatEuler;
     fn model() -> &'static Model<AircraftBinding> {
         table::f16()
     }
@@ -71,15 +66,10 @@ impl FmuAircraft for F16 {
     fn trimmed(&self, p: &Params<AircraftBinding>) -> Result<([f64; 13], [f64; 4]), String> {
         trim_at(self, p)
     }
-    fn actuators(&self) -> Vec<Option<Actuator>> {
-        acsim::actuator::f16_actuators()
-    }
-    fn span_ft(&self) -> Option<f64> {
-        Some(self.data().constants.span_ft)
-    }
 }
 
 impl FmuAircraft for Transport {
+    const EQUATIONS: Equations = Equations::FlatEuler;
     fn model() -> &'static Model<AircraftBinding> {
         table::transport()
     }
@@ -133,6 +123,7 @@ fn flat_untrimmed(p: &Params<AircraftBinding>) -> [f64; 13] {
 /// local air, so the round-Earth flight starts close to, not exactly at, equilibrium (the
 /// Coriolis and curvature terms are not trimmed out).
 impl FmuAircraft for RoundEarth<F16> {
+    const EQUATIONS: Equations = Equations::RoundEarth;
     fn model() -> &'static Model<AircraftBinding> {
         table::f16_round()
     }
@@ -166,11 +157,5 @@ impl FmuAircraft for RoundEarth<F16> {
             )
             .map_err(|e| e.to_string())?;
         Ok((x, u))
-    }
-    fn actuators(&self) -> Vec<Option<Actuator>> {
-        acsim::actuator::f16_actuators()
-    }
-    fn span_ft(&self) -> Option<f64> {
-        Some(self.airframe().data().constants.span_ft)
     }
 }

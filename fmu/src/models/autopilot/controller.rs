@@ -25,18 +25,19 @@
 
 use acsim::autopilot::{
     Autopilot, AutopilotGains, AutopilotInputs, AutopilotOutputs, AutopilotState, TrimFeedForward,
+    GAINS,
 };
 use acsim::f16_model::out;
 use acsim::trim::{TrimKind, TrimOptions, TrimTarget};
 use acsim::{Aircraft, F16};
 
-use super::table::{autopilot, zero_inputs, AutopilotBinding, AutopilotParam, GAINS, INPUTS};
+use super::table::{autopilot, zero_inputs, AutopilotBinding, AutopilotParam, INPUTS};
 use crate::error::FmuError;
 use crate::fmi2::logger::Logger;
 use crate::model::{FmuModel, Params, Stepped};
 use crate::model_description::Model;
 use crate::models::trim_failure::trim_failed;
-use crate::serialize::{Image, Value};
+use crate::serialize::{Image, Snapshot, Value};
 use crate::variables::Variable;
 
 /// The stored values of the autopilot FMU.
@@ -63,7 +64,7 @@ pub fn feed_forward_outputs(ff: &TrimFeedForward) -> AutopilotOutputs {
 pub fn gains(p: &P) -> AutopilotGains {
     let mut g = AutopilotGains::default();
     for (i, gain) in GAINS.iter().enumerate() {
-        *(gain.field)(&mut g) = p.real(AutopilotParam::Gain(i));
+        (gain.set)(&mut g, p.real(AutopilotParam::Gain(i)));
     }
     g.schedule_qbar = p.bool(AutopilotParam::ScheduleQbar);
     g.anti_windup = p.bool(AutopilotParam::AntiWindup);
@@ -249,13 +250,15 @@ impl FmuModel for Controller {
                 ff.rudder_deg,
                 ff.alpha_rad,
             ],
-            state: self.state.to_array().to_vec(),
-            controls: outputs_array(&self.outputs).to_vec(),
-            t0_s: self.t0_s,
-            base_t_s: self.t0_s,
-            base_steps: self.samples,
-            last_dt_s: self.ap.dt_s,
-            ..Image::default()
+            sim: Snapshot {
+                state: self.state.to_array().to_vec(),
+                controls: outputs_array(&self.outputs).to_vec(),
+                t0_s: self.t0_s,
+                base_t_s: self.t0_s,
+                base_steps: self.samples,
+                last_dt_s: self.ap.dt_s,
+                ..Snapshot::default()
+            },
         }
     }
 
@@ -265,17 +268,18 @@ impl FmuModel for Controller {
             .as_slice()
             .try_into()
             .map_err(|_| format!("feed-forward has {} values, not 5", image.trim.len()))?;
-        let st: [f64; AutopilotState::LEN] = image.state.as_slice().try_into().map_err(|_| {
-            format!(
-                "controller state has {} values, not {}",
-                image.state.len(),
-                AutopilotState::LEN
-            )
-        })?;
-        let y: [f64; 4] = image.controls.as_slice().try_into().map_err(|_| {
+        let st: [f64; AutopilotState::LEN] =
+            image.sim.state.as_slice().try_into().map_err(|_| {
+                format!(
+                    "controller state has {} values, not {}",
+                    image.sim.state.len(),
+                    AutopilotState::LEN
+                )
+            })?;
+        let y: [f64; 4] = image.sim.controls.as_slice().try_into().map_err(|_| {
             format!(
                 "controller outputs have {} values, not 4",
-                image.controls.len()
+                image.sim.controls.len()
             )
         })?;
         if let Some(x) = ff.iter().chain(&st).chain(&y).find(|x| !x.is_finite()) {
@@ -303,8 +307,8 @@ impl FmuModel for Controller {
                 aileron_deg: y[2],
                 rudder_deg: y[3],
             },
-            t0_s: image.t0_s,
-            samples: image.base_steps,
+            t0_s: image.sim.t0_s,
+            samples: image.sim.base_steps,
         })
     }
 
