@@ -12,12 +12,10 @@ impl Params<'_, AircraftBinding> {
     /// The simulation settings.
     pub fn sim_config(&self) -> SimConfig {
         SimConfig {
-            integrator: match self.int(AircraftParam::Integrator) {
-                0 => Integrator::Euler,
-                1 => Integrator::Rk2,
-                3 => Integrator::RK45_DEFAULT,
-                _ => Integrator::Rk4,
-            },
+            // A code outside the declared range (only a crafted saved state holds one) flies
+            // RK4, the default.
+            integrator: Integrator::from_code(self.int(AircraftParam::Integrator).into())
+                .unwrap_or(Integrator::Rk4),
             max_step_s: self.real(AircraftParam::InternalStep),
             envelope_policy: if self.bool(AircraftParam::StopOnEnvelopeExit) {
                 EnvelopePolicy::Stop
@@ -39,13 +37,10 @@ impl Params<'_, AircraftBinding> {
         }
     }
 
-    /// The turbulence severity parameter (0 none, 1 light, 2 moderate, 3 severe).
+    /// The turbulence severity parameter, by its code in `Severity::TABLE` (a code outside
+    /// the declared range, which only a crafted saved state holds: calm air).
     pub fn severity(&self) -> Severity {
-        match self.int(AircraftParam::TurbulenceSeverity) {
-            1 => Severity::Light,
-            2 => Severity::Moderate,
-            3 => Severity::Severe,
-            _ => Severity::None,
-        }
+        Severity::from_code(self.int(AircraftParam::TurbulenceSeverity).into())
+            .unwrap_or(Severity::None)
     }
 }

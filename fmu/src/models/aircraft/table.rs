@@ -5,7 +5,11 @@
 
 use std::sync::OnceLock;
 
-use acsim::{Aircraft, EnvelopeLimit, Transport, VarInfo, VarKind, F16};
+use acsim::names::Named;
+use acsim::simulation::DEFAULT_GROUND_ALT_FT;
+use acsim::turbulence::Severity;
+use acsim::{defaults, Aircraft, EnvelopeLimit, EnvelopePolicy, SimConfig, Transport, F16};
+use acsim::{VarInfo, VarKind};
 
 use crate::model_description::{Identity, Model, DEFAULT_STEP_SIZE_S};
 use crate::variables::{Row, Start, Table, VarType, Variability, Variable};
@@ -34,7 +38,7 @@ pub enum AircraftParam {
     InertiaForm,
     /// Transport configuration: 0 clean, 1 landing.
     Configuration,
-    /// Integrator: 0 euler, 1 rk2, 2 rk4, 3 rk45.
+    /// Integrator, by its code in `Integrator::TABLE`.
     Integrator,
     /// Largest internal step, s.
     InternalStep,
@@ -46,7 +50,7 @@ pub enum AircraftParam {
     RecordingPath,
     /// Fly with the aircraft's servo actuators (the inputs become commands).
     Actuators,
-    /// Dryden turbulence severity: 0 none, 1 light, 2 moderate, 3 severe.
+    /// Dryden turbulence severity, by its code in `Severity::TABLE`.
     TurbulenceSeverity,
     /// Seed of the turbulence generator.
     TurbulenceSeed,
@@ -79,6 +83,8 @@ pub enum AircraftBinding {
     Surface(usize),
 }
 
+use AircraftParam as P;
+
 impl From<AircraftParam> for AircraftBinding {
     fn from(p: AircraftParam) -> AircraftBinding {
         AircraftBinding::Param(p)
@@ -101,25 +107,49 @@ fn param_row(p: AircraftParam) -> Row {
             TrimAtStart => ("initial.trim_at_start", VarType::Boolean, None, None, None, "trim wings-level at the initial condition during initialization; inputs not set by the master take the trimmed controls (also output as trim.*)"),
             InertiaForm => ("aircraft.inertia_form", VarType::Integer, None, Some(0.0), Some(1.0), "moment-equation constants: 0 = the book's published rounded c1..c9, 1 = exact from the inertia matrix"),
             Configuration => ("aircraft.configuration", VarType::Integer, None, Some(0.0), Some(1.0), "0 = clean, 1 = landing (gear and flaps down)"),
-            Integrator => ("solver.integrator", VarType::Integer, None, Some(0.0), Some(3.0), "integration method: 0 = Euler, 1 = RK2 (Heun), 2 = RK4, 3 = RK45 (Dormand-Prince, rtol 1e-8, atol 1e-10)"),
+            Integrator => ("solver.integrator", VarType::Integer, None, None, None, "integration method"),
             InternalStep => ("solver.internal_step_s", r, Some("s"), Some(0.0), None, "largest internal step; fmi2DoStep takes ceil(h / internal_step) equal sub-steps"),
             StopOnEnvelopeExit => ("solver.stop_on_envelope_exit", VarType::Boolean, None, None, None, "end the flight (fmi2Discard, terminated) when the aircraft leaves the data envelope"),
             GroundAlt => ("solver.ground_alt_ft", r, Some("ft"), None, None, "ground elevation: the flight ends (fmi2Discard, terminated) when the altitude falls below it"),
             RecordingPath => ("recording.path", VarType::String, None, None, None, "rerun recording (.rrd) written at each communication point; empty = off"),
             Actuators => ("aircraft.actuators", VarType::Boolean, None, None, None, "fly with the servo actuators (F-16: first-order lag 1/20.2 s; elevator +-25 deg, 60 deg/s; aileron +-21.5 deg, 80 deg/s; rudder +-30 deg, 120 deg/s; throttle direct): the inputs are then commands and surface.* the positions the aircraft sees"),
-            TurbulenceSeverity => ("turbulence.severity", VarType::Integer, None, Some(0.0), Some(3.0), "Dryden turbulence (MIL-F-8785C): 0 = none, 1 = light, 2 = moderate, 3 = severe; gusts advance once per internal step, seeded and deterministic, carried in saved states"),
+            TurbulenceSeverity => ("turbulence.severity", VarType::Integer, None, None, None, "Dryden turbulence (MIL-F-8785C)"),
             TurbulenceSeed => ("turbulence.seed", VarType::Integer, None, None, None, "seed of the turbulence generator (the same seed gives the same gusts)"),
             Lat => ("initial.lat_deg", r, Some("deg"), Some(-90.0), Some(90.0), "initial geodetic latitude (WGS-84); the flat-Earth initial state is placed there"),
             Lon => ("initial.lon_deg", r, Some("deg"), Some(-360.0), Some(360.0), "initial longitude"),
         };
-    let row = Row::parameter(name, ty, description)
-        .unit(unit)
-        .range(min, max);
+    let row = match p {
+        Integrator => choice(name, description, &acsim::Integrator::TABLE, ""),
+        TurbulenceSeverity => choice(name, description, &Severity::TABLE, TURBULENCE_NOTE),
+        _ => Row::parameter(name, ty, description).range(min, max),
+    };
+    let row = row.unit(unit);
     if p == InternalStep {
         row.positive()
     } else {
         row
     }
+}
+
+/// How the turbulence runs, after its severities in `turbulence.severity`'s description.
+const TURBULENCE_NOTE: &str =
+    "; gusts advance once per internal step, seeded and deterministic, carried in saved states";
+
+/// An Integer parameter choosing a row of `table` by its code: the codes are its range, and
+/// its description lists them (`what: 0 = euler: forward Euler (1st order); 1 = …`), then
+/// `note`.
+fn choice<T>(name: &'static str, what: &str, table: &[Named<T>], note: &str) -> Row {
+    let codes: Vec<String> = table
+        .iter()
+        .map(|r| format!("{} = {}: {}", r.code, r.name, r.description))
+        .collect();
+    let code = |r: Option<&Named<T>>| r.map(|r| r.code as f64);
+    Row::parameter(
+        name,
+        VarType::Integer,
+        format!("{what}: {}{note}", codes.join("; ")),
+    )
+    .range(code(table.first()), code(table.last()))
 }
 
 /// The aircraft-specific content of a table: the core's variable lists, which parameters
@@ -271,17 +301,22 @@ pub fn build(spec: &TableSpec, envelope: &[EnvelopeLimit]) -> Vec<Variable<Aircr
     t.0
 }
 
-/// The solver and recording parameters, the same for every aircraft.
-const SOLVER_PARAMS: [(AircraftParam, Start); 5] = [
-    (AircraftParam::Integrator, Start::Integer(2)),
-    (AircraftParam::InternalStep, Start::Real(0.01)),
-    (AircraftParam::StopOnEnvelopeExit, Start::Boolean(false)),
-    (
-        AircraftParam::GroundAlt,
-        Start::Real(acsim::simulation::DEFAULT_GROUND_ALT_FT),
-    ),
-    (AircraftParam::RecordingPath, Start::String("")),
-];
+/// The solver and recording parameters, the same for every aircraft (the simulation's
+/// default settings).
+fn solver_params() -> [(AircraftParam, Start); 5] {
+    let d = SimConfig::default();
+    let stop = d.envelope_policy == EnvelopePolicy::Stop;
+    [
+        (
+            P::Integrator,
+            Start::Integer(d.integrator.row().code as i32),
+        ),
+        (P::InternalStep, Start::Real(d.max_step_s)),
+        (P::StopOnEnvelopeExit, Start::Boolean(stop)),
+        (P::GroundAlt, Start::Real(DEFAULT_GROUND_ALT_FT)),
+        (P::RecordingPath, Start::String("")),
+    ]
+}
 
 /// The F-16's table spec.
 pub fn f16_spec() -> TableSpec {
@@ -293,9 +328,9 @@ pub fn f16_spec() -> TableSpec {
         control_starts: &[0.0; 4],
         params: [
             &[
-                (AircraftParam::Xcg, Start::Real(0.3)),
+                (AircraftParam::Xcg, Start::Real(defaults::STABLE_XCG)),
                 (AircraftParam::Vt, Start::Real(600.0)),
-                (AircraftParam::Alt, Start::Real(10_000.0)),
+                (AircraftParam::Alt, Start::Real(defaults::TRIM_ALT_FT)),
                 (AircraftParam::Heading, Start::Real(0.0)),
                 (AircraftParam::Gamma, Start::Real(0.0)),
                 (AircraftParam::Alpha, Start::Real(0.0)),
@@ -303,11 +338,17 @@ pub fn f16_spec() -> TableSpec {
                 (AircraftParam::TrimAtStart, Start::Boolean(true)),
                 (AircraftParam::InertiaForm, Start::Integer(0)),
             ][..],
-            &SOLVER_PARAMS,
+            &solver_params(),
             &[
                 (AircraftParam::Actuators, Start::Boolean(false)),
-                (AircraftParam::TurbulenceSeverity, Start::Integer(0)),
-                (AircraftParam::TurbulenceSeed, Start::Integer(1)),
+                (
+                    AircraftParam::TurbulenceSeverity,
+                    Start::Integer(Severity::TABLE[Severity::None as usize].code as i32),
+                ),
+                (
+                    AircraftParam::TurbulenceSeed,
+                    Start::Integer(defaults::TURBULENCE_SEED as i32),
+                ),
             ],
         ]
         .concat(),
@@ -354,7 +395,7 @@ pub fn transport_spec() -> TableSpec {
                 (AircraftParam::Alpha, Start::Real(0.0)),
                 (AircraftParam::TrimAtStart, Start::Boolean(true)),
             ][..],
-            &SOLVER_PARAMS,
+            &solver_params(),
         ]
         .concat(),
         // Thrust = f(VT)·throttle: direct feedthrough.
