@@ -51,9 +51,9 @@ pub struct SystemParams {
 impl Default for SystemParams {
     fn default() -> Self {
         SystemParams {
-            xcg: 0.3,
+            xcg: acsim::defaults::STABLE_XCG,
             vt_fps: 600.0,
-            alt_ft: 10_000.0,
+            alt_ft: acsim::defaults::TRIM_ALT_FT,
             heading_rad: 0.0,
             dt_s: 0.02,
             actuators: true,
@@ -122,23 +122,13 @@ pub fn trajectory_columns() -> Vec<String> {
     c
 }
 
-/// The trajectory as CSV (full precision). `autopilot.command.*` at `t_k` is what the
+/// The trajectory as CSV (full precision; the columns of `Sample::row`). `autopilot.command.*` at `t_k` is what the
 /// autopilot FMU outputs then: the commands the aircraft flies over `[t_k, t_k+1)`.
 pub fn trajectory_csv(run: &[Sample]) -> String {
     let mut s = trajectory_columns().join(",");
     s.push('\n');
     for smp in run {
-        let mut row: Vec<f64> = vec![smp.t_s];
-        row.extend(smp.state);
-        row.extend(smp.surfaces);
-        row.extend(smp.controls);
-        row.push(smp.an_g);
-        row.extend([
-            smp.commands.alt_cmd_ft,
-            smp.commands.heading_cmd_deg,
-            smp.commands.vt_cmd_fps,
-        ]);
-        let cells: Vec<String> = row.iter().map(|x| format!("{x:e}")).collect();
+        let cells: Vec<String> = smp.row().iter().map(|x| format!("{x:e}")).collect();
         let _ = writeln!(s, "{}", cells.join(","));
     }
     s

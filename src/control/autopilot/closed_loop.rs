@@ -79,6 +79,21 @@ pub struct Sample {
     pub autopilot_state: AutopilotState,
 }
 
+impl Sample {
+    /// The sample as one row of numbers, the order a trajectory file's columns take: time,
+    /// state, surfaces, controls, AN, then the altitude, heading and airspeed commands.
+    pub fn row(&self) -> Vec<f64> {
+        let mut row = vec![self.t_s];
+        row.extend(self.state);
+        row.extend(self.surfaces);
+        row.extend(self.controls);
+        row.push(self.an_g);
+        let c = &self.commands;
+        row.extend([c.alt_cmd_ft, c.heading_cmd_deg, c.vt_cmd_fps]);
+        row
+    }
+}
+
 /// Why the closed loop could not be flown.
 #[derive(Debug, Error)]
 #[non_exhaustive]

@@ -4,61 +4,31 @@
 
 use std::sync::OnceLock;
 
-use acsim::autopilot::{AutopilotGains, AutopilotInputs};
+use acsim::autopilot::{AutopilotInputs, GainInfo, GAINS};
+use acsim::defaults;
 
 use crate::model_description::{Identity, Model};
 use crate::variables::{Row, Start, Table, VarType, Variability, Variable};
 
-/// One real gain: its name (the `AutopilotGains` field), unit, description and the field.
-#[derive(Debug, Clone, Copy)]
-pub struct GainInfo {
-    /// Field name.
-    pub name: &'static str,
-    /// Unit (a key of `units::UNITS`; `None` for ratios).
-    pub unit: Option<&'static str>,
-    /// Description.
-    pub description: &'static str,
-    /// The field of `AutopilotGains` it names.
-    pub field: fn(&mut AutopilotGains) -> &mut f64,
+/// The FMU unit of gain `g` (a key of `units::UNITS`): the core's unit, written in the
+/// units the XML declares; `None` for a ratio of like units (deg/deg).
+pub fn gain_unit(g: &GainInfo) -> Option<&'static str> {
+    match g.unit {
+        "deg/deg" => None,
+        "deg/(deg/s)" => Some("s"),
+        "1/(ft/s)" => Some("s/ft"),
+        u => Some(u),
+    }
 }
 
-/// `GAINS`, each field named once: its name is the field's.
-macro_rules! gains {
-    ($($field:ident, $unit:expr, $description:expr;)*) => {
-        /// The real fields of `AutopilotGains`, each an FMU parameter `gain.<name>`.
-        pub const GAINS: [GainInfo; 18] = [$(GainInfo {
-            name: stringify!($field),
-            unit: $unit,
-            description: $description,
-            field: |g| &mut g.$field,
-        }),*];
-    };
-}
-
-gains! {
-    k_alpha, None, "elevator per alpha deviation from trim, deg/deg";
-    kp_q_s, Some("s"), "elevator per pitch-rate error, deg per deg/s";
-    ki_q, None, "elevator per integrated pitch-rate error, deg per deg";
-    k_gamma_ps, Some("1/s"), "pitch-rate command per flight-path error";
-    dn_max_g, Some("g"), "limit on the incremental load factor the pitch-rate command may ask for";
-    kp_alt_ps, Some("1/s"), "climb-rate command per altitude error";
-    ki_alt_ps2, Some("1/s^2"), "climb-rate command per integrated altitude error";
-    hdot_max_fps, Some("ft/s"), "climb-rate command limit";
-    k_heading_ps, Some("1/s"), "turn rate commanded per heading error";
-    bank_max_deg, Some("deg"), "bank-command limit";
-    k_phi, None, "aileron per bank-angle error, deg/deg";
-    k_p_s, Some("s"), "aileron per roll rate, deg per deg/s";
-    k_r_s, Some("s"), "rudder per washed-out yaw rate, deg per deg/s";
-    washout_tau_s, Some("s"), "yaw-damper washout time constant";
-    k_beta, None, "rudder per sideslip, deg/deg";
-    kp_vt_per_fps, Some("s/ft"), "throttle per airspeed error";
-    ki_vt_per_ft, Some("1/ft"), "throttle per integrated airspeed error";
-    qbar_ref_psf, Some("lbf/ft^2"), "dynamic pressure at which the gains were designed";
-}
-
-/// The default value of gain `i`.
-pub fn default_gain(i: usize) -> f64 {
-    *(GAINS[i].field)(&mut AutopilotGains::default())
+/// The description of gain `g`'s parameter: the core's, with the core's unit where the
+/// declared unit does not show it.
+fn gain_description(g: &GainInfo) -> String {
+    if gain_unit(g) == Some(g.unit) {
+        g.description.to_string()
+    } else {
+        format!("{}, {}", g.description, g.unit)
+    }
 }
 
 /// One input: its FMU name, unit, start value, description and the `AutopilotInputs` field.
@@ -92,9 +62,9 @@ pub const INPUTS: [InputInfo; 14] = [
     InputInfo { name: "measured.p_rps", unit: Some("rad/s"), start: 0.0, description: "roll rate (state.p_rps)", field: |u| &mut u.p_rps },
     InputInfo { name: "measured.q_rps", unit: Some("rad/s"), start: 0.0, description: "pitch rate (state.q_rps)", field: |u| &mut u.q_rps },
     InputInfo { name: "measured.r_rps", unit: Some("rad/s"), start: 0.0, description: "yaw rate (state.r_rps)", field: |u| &mut u.r_rps },
-    InputInfo { name: "measured.alt_ft", unit: Some("ft"), start: 10_000.0, description: "altitude (state.alt_ft)", field: |u| &mut u.alt_ft },
+    InputInfo { name: "measured.alt_ft", unit: Some("ft"), start: defaults::TRIM_ALT_FT, description: "altitude (state.alt_ft)", field: |u| &mut u.alt_ft },
     InputInfo { name: "measured.an_g", unit: Some("g"), start: 1.0, description: "normal load factor, monitored only (output.an_g)", field: |u| &mut u.an_g },
-    InputInfo { name: "alt_cmd_ft", unit: Some("ft"), start: 10_000.0, description: "commanded altitude", field: |u| &mut u.alt_cmd_ft },
+    InputInfo { name: "alt_cmd_ft", unit: Some("ft"), start: defaults::TRIM_ALT_FT, description: "commanded altitude", field: |u| &mut u.alt_cmd_ft },
     InputInfo { name: "heading_cmd_deg", unit: Some("deg"), start: 0.0, description: "commanded heading (any value: the error is wrapped to +-180 deg)", field: |u| &mut u.heading_cmd_deg },
     InputInfo { name: "vt_cmd_fps", unit: Some("ft/s"), start: 600.0, description: "commanded true airspeed", field: |u| &mut u.vt_cmd_fps },
 ];
@@ -130,7 +100,7 @@ pub const OUTPUTS: [OutputInfo; 4] = [
 pub enum AutopilotParam {
     /// Controller sample time, s.
     SampleTime,
-    /// Real gain `i` of [`GAINS`].
+    /// Real gain `i` of the core's `GAINS`.
     Gain(usize),
     /// Schedule the surface gains with dynamic pressure.
     ScheduleQbar,
@@ -174,7 +144,7 @@ fn param_row(p: AutopilotParam) -> Row {
         SampleTime => Row::parameter("sample_time_s", r, "controller sample time; fmi2DoStep must advance a whole number of samples").unit(Some("s")).range(Some(0.0), None).positive(),
         Gain(i) => {
             let g = &GAINS[i];
-            Row::parameter(format!("gain.{}", g.name), r, g.description).unit(g.unit)
+            Row::parameter(format!("gain.{}", g.name), r, gain_description(g)).unit(gain_unit(g))
         }
         ScheduleQbar => Row::parameter("gain.schedule_qbar", VarType::Boolean, "scale the surface-loop gains by qbar_ref_psf / qbar (clamped to 0.4..2.5)"),
         AntiWindup => Row::parameter("gain.anti_windup", VarType::Boolean, "back-calculation anti-windup on the integrators"),
@@ -209,11 +179,11 @@ pub fn autopilot_table() -> Vec<Variable<AutopilotBinding>> {
     let mut params: Vec<(AutopilotParam, Start)> = vec![
         (P::SampleTime, Start::Real(0.02)),
         (P::TrimVt, Start::Real(600.0)),
-        (P::TrimAlt, Start::Real(10_000.0)),
-        (P::TrimXcg, Start::Real(0.3)),
+        (P::TrimAlt, Start::Real(defaults::TRIM_ALT_FT)),
+        (P::TrimXcg, Start::Real(defaults::STABLE_XCG)),
         (P::TrimHeading, Start::Real(0.0)),
     ];
-    params.extend((0..GAINS.len()).map(|i| (P::Gain(i), Start::Real(default_gain(i)))));
+    params.extend((0..GAINS.len()).map(|i| (P::Gain(i), Start::Real(GAINS[i].default))));
     params.push((P::ScheduleQbar, Start::Boolean(true)));
     params.push((P::AntiWindup, Start::Boolean(true)));
     for (p, start) in params {
