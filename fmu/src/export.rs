@@ -392,124 +392,37 @@ pub unsafe extern "C" fn fmi2Reset(c: Fmi2Component) -> Fmi2Status {
     call(c, Fun::Reset, |s| s.reset())
 }
 
-/// `fmi2GetReal`.
-#[no_mangle]
-pub unsafe extern "C" fn fmi2GetReal(
-    c: Fmi2Component,
-    vr: *const Fmi2ValueReference,
-    n: usize,
-    value: *mut Fmi2Real,
-) -> Fmi2Status {
-    call(c, Fun::GetReal, |s| {
-        s.get_real(unsafe { slice(vr, n, "fmi2GetReal", "vr") }?, unsafe {
-            slice_mut(value, n, "fmi2GetReal", "value")
-        }?)
-    })
+/// `fmi2Get<Type>` and `fmi2Set<Type>`: the value references and the values forwarded to
+/// the slave's method, the values read by `$read` (`slice_mut`: the importer's output array;
+/// `slice`, or `strings` for C strings: its values) and borrowed as `$borrow`.
+macro_rules! accessors {
+    ($($name:ident: $fun:ident, $method:ident, $ptr:ty, $read:ident, [$($borrow:tt)*];)*) => {$(
+        #[doc = concat!("`", stringify!($name), "`.")]
+        #[no_mangle]
+        pub unsafe extern "C" fn $name(
+            c: Fmi2Component,
+            vr: *const Fmi2ValueReference,
+            n: usize,
+            value: $ptr,
+        ) -> Fmi2Status {
+            const F: &str = stringify!($name);
+            call(c, Fun::$fun, |s| {
+                let vr = unsafe { slice(vr, n, F, "vr") }?;
+                s.$method(vr, $($borrow)* unsafe { $read(value, n, F, "value") }?)
+            })
+        }
+    )*};
 }
 
-/// `fmi2GetInteger`.
-#[no_mangle]
-pub unsafe extern "C" fn fmi2GetInteger(
-    c: Fmi2Component,
-    vr: *const Fmi2ValueReference,
-    n: usize,
-    value: *mut Fmi2Integer,
-) -> Fmi2Status {
-    call(c, Fun::GetInteger, |s| {
-        s.get_integer(unsafe { slice(vr, n, "fmi2GetInteger", "vr") }?, unsafe {
-            slice_mut(value, n, "fmi2GetInteger", "value")
-        }?)
-    })
-}
-
-/// `fmi2GetBoolean`.
-#[no_mangle]
-pub unsafe extern "C" fn fmi2GetBoolean(
-    c: Fmi2Component,
-    vr: *const Fmi2ValueReference,
-    n: usize,
-    value: *mut Fmi2Boolean,
-) -> Fmi2Status {
-    call(c, Fun::GetBoolean, |s| {
-        s.get_boolean(unsafe { slice(vr, n, "fmi2GetBoolean", "vr") }?, unsafe {
-            slice_mut(value, n, "fmi2GetBoolean", "value")
-        }?)
-    })
-}
-
-/// `fmi2GetString`.
-#[no_mangle]
-pub unsafe extern "C" fn fmi2GetString(
-    c: Fmi2Component,
-    vr: *const Fmi2ValueReference,
-    n: usize,
-    value: *mut Fmi2String,
-) -> Fmi2Status {
-    call(c, Fun::GetString, |s| {
-        s.get_string(unsafe { slice(vr, n, "fmi2GetString", "vr") }?, unsafe {
-            slice_mut(value, n, "fmi2GetString", "value")
-        }?)
-    })
-}
-
-/// `fmi2SetReal`.
-#[no_mangle]
-pub unsafe extern "C" fn fmi2SetReal(
-    c: Fmi2Component,
-    vr: *const Fmi2ValueReference,
-    n: usize,
-    value: *const Fmi2Real,
-) -> Fmi2Status {
-    call(c, Fun::SetReal, |s| {
-        s.set_real(unsafe { slice(vr, n, "fmi2SetReal", "vr") }?, unsafe {
-            slice(value, n, "fmi2SetReal", "value")
-        }?)
-    })
-}
-
-/// `fmi2SetInteger`.
-#[no_mangle]
-pub unsafe extern "C" fn fmi2SetInteger(
-    c: Fmi2Component,
-    vr: *const Fmi2ValueReference,
-    n: usize,
-    value: *const Fmi2Integer,
-) -> Fmi2Status {
-    call(c, Fun::SetInteger, |s| {
-        s.set_integer(unsafe { slice(vr, n, "fmi2SetInteger", "vr") }?, unsafe {
-            slice(value, n, "fmi2SetInteger", "value")
-        }?)
-    })
-}
-
-/// `fmi2SetBoolean`.
-#[no_mangle]
-pub unsafe extern "C" fn fmi2SetBoolean(
-    c: Fmi2Component,
-    vr: *const Fmi2ValueReference,
-    n: usize,
-    value: *const Fmi2Boolean,
-) -> Fmi2Status {
-    call(c, Fun::SetBoolean, |s| {
-        s.set_boolean(unsafe { slice(vr, n, "fmi2SetBoolean", "vr") }?, unsafe {
-            slice(value, n, "fmi2SetBoolean", "value")
-        }?)
-    })
-}
-
-/// `fmi2SetString`.
-#[no_mangle]
-pub unsafe extern "C" fn fmi2SetString(
-    c: Fmi2Component,
-    vr: *const Fmi2ValueReference,
-    n: usize,
-    value: *const Fmi2String,
-) -> Fmi2Status {
-    call(c, Fun::SetString, |s| {
-        s.set_string(unsafe { slice(vr, n, "fmi2SetString", "vr") }?, &unsafe {
-            strings(value, n, "fmi2SetString", "value")
-        }?)
-    })
+accessors! {
+    fmi2GetReal: GetReal, get_real, *mut Fmi2Real, slice_mut, [];
+    fmi2GetInteger: GetInteger, get_integer, *mut Fmi2Integer, slice_mut, [];
+    fmi2GetBoolean: GetBoolean, get_boolean, *mut Fmi2Boolean, slice_mut, [];
+    fmi2GetString: GetString, get_string, *mut Fmi2String, slice_mut, [];
+    fmi2SetReal: SetReal, set_real, *const Fmi2Real, slice, [];
+    fmi2SetInteger: SetInteger, set_integer, *const Fmi2Integer, slice, [];
+    fmi2SetBoolean: SetBoolean, set_boolean, *const Fmi2Boolean, slice, [];
+    fmi2SetString: SetString, set_string, *const Fmi2String, strings, [&];
 }
 
 /// `fmi2GetFMUstate`.
@@ -668,30 +581,32 @@ pub unsafe extern "C" fn fmi2CancelStep(c: Fmi2Component) -> Fmi2Status {
     call(c, Fun::CancelStep, |_| Ok(Fmi2Status::Ok))
 }
 
-/// `fmi2GetStatus` (`fmi2DoStepStatus`: the last step's status).
-#[no_mangle]
-pub unsafe extern "C" fn fmi2GetStatus(
-    c: Fmi2Component,
-    kind: Fmi2StatusKind,
-    value: *mut Fmi2Status,
-) -> Fmi2Status {
-    call(c, Fun::GetStatus, |s| {
-        *unsafe { out(value, "fmi2GetStatus", "value") }? = s.get_status(kind)?;
-        Ok(Fmi2Status::Ok)
-    })
+/// `fmi2Get<Type>Status` for the kinds this FMU reports: the slave's answer written to the
+/// importer's `value`.
+macro_rules! statuses {
+    ($($(#[$doc:meta])* $name:ident: $fun:ident, $method:ident, $ty:ty;)*) => {$(
+        $(#[$doc])*
+        #[no_mangle]
+        pub unsafe extern "C" fn $name(
+            c: Fmi2Component,
+            kind: Fmi2StatusKind,
+            value: *mut $ty,
+        ) -> Fmi2Status {
+            call(c, Fun::$fun, |s| {
+                *unsafe { out(value, stringify!($name), "value") }? = s.$method(kind)?.into();
+                Ok(Fmi2Status::Ok)
+            })
+        }
+    )*};
 }
 
-/// `fmi2GetRealStatus` (`fmi2LastSuccessfulTime`).
-#[no_mangle]
-pub unsafe extern "C" fn fmi2GetRealStatus(
-    c: Fmi2Component,
-    kind: Fmi2StatusKind,
-    value: *mut Fmi2Real,
-) -> Fmi2Status {
-    call(c, Fun::GetRealStatus, |s| {
-        *unsafe { out(value, "fmi2GetRealStatus", "value") }? = s.get_real_status(kind)?;
-        Ok(Fmi2Status::Ok)
-    })
+statuses! {
+    /// `fmi2GetStatus` (`fmi2DoStepStatus`: the last step's status).
+    fmi2GetStatus: GetStatus, get_status, Fmi2Status;
+    /// `fmi2GetRealStatus` (`fmi2LastSuccessfulTime`).
+    fmi2GetRealStatus: GetRealStatus, get_real_status, Fmi2Real;
+    /// `fmi2GetBooleanStatus` (`fmi2Terminated`).
+    fmi2GetBooleanStatus: GetBooleanStatus, get_boolean_status, Fmi2Boolean;
 }
 
 /// `fmi2GetIntegerStatus` (no integer status kinds exist in FMI 2.0).
@@ -706,20 +621,6 @@ pub unsafe extern "C" fn fmi2GetIntegerStatus(
             function: "fmi2GetIntegerStatus",
             problem: format!("status kind {kind}: FMI 2.0 defines no integer status"),
         })
-    })
-}
-
-/// `fmi2GetBooleanStatus` (`fmi2Terminated`).
-#[no_mangle]
-pub unsafe extern "C" fn fmi2GetBooleanStatus(
-    c: Fmi2Component,
-    kind: Fmi2StatusKind,
-    value: *mut Fmi2Boolean,
-) -> Fmi2Status {
-    call(c, Fun::GetBooleanStatus, |s| {
-        *unsafe { out(value, "fmi2GetBooleanStatus", "value") }? =
-            s.get_boolean_status(kind)? as Fmi2Boolean;
-        Ok(Fmi2Status::Ok)
     })
 }
 

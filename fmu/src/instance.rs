@@ -250,13 +250,16 @@ impl<M: FmuModel> Instance<M> {
     }
 
     /// Validate every (vr, value) pair, then apply them all: a failed call changes nothing.
-    fn set_values(
+    /// `value` makes the stored value of each of the importer's.
+    fn set_values<T>(
         &mut self,
         function: &'static str,
         ty: VarType,
         vr: &[u32],
-        values: Vec<Value>,
+        values: &[T],
+        value: impl Fn(&T) -> Value,
     ) -> Result<Fmi2Status, FmuError> {
+        let values: Vec<Value> = values.iter().map(value).collect();
         for (&r, val) in vr.iter().zip(&values) {
             let v = self.lookup(function, r, ty)?;
             self.check_settable(function, v)?;
@@ -461,39 +464,23 @@ impl<M: FmuModel> Slave for Instance<M> {
     }
 
     fn set_real(&mut self, vr: &[u32], values: &[f64]) -> Result<Fmi2Status, FmuError> {
-        self.set_values(
-            "fmi2SetReal",
-            VarType::Real,
-            vr,
-            values.iter().map(|x| Value::Real(*x)).collect(),
-        )
+        let real = |x: &f64| Value::Real(*x);
+        self.set_values("fmi2SetReal", VarType::Real, vr, values, real)
     }
 
     fn set_integer(&mut self, vr: &[u32], values: &[c_int]) -> Result<Fmi2Status, FmuError> {
-        self.set_values(
-            "fmi2SetInteger",
-            VarType::Integer,
-            vr,
-            values.iter().map(|x| Value::Integer(*x)).collect(),
-        )
+        let integer = |x: &c_int| Value::Integer(*x);
+        self.set_values("fmi2SetInteger", VarType::Integer, vr, values, integer)
     }
 
     fn set_boolean(&mut self, vr: &[u32], values: &[c_int]) -> Result<Fmi2Status, FmuError> {
-        self.set_values(
-            "fmi2SetBoolean",
-            VarType::Boolean,
-            vr,
-            values.iter().map(|x| Value::Boolean(*x != 0)).collect(),
-        )
+        let boolean = |x: &c_int| Value::Boolean(*x != 0);
+        self.set_values("fmi2SetBoolean", VarType::Boolean, vr, values, boolean)
     }
 
     fn set_string(&mut self, vr: &[u32], values: &[String]) -> Result<Fmi2Status, FmuError> {
-        self.set_values(
-            "fmi2SetString",
-            VarType::String,
-            vr,
-            values.iter().map(|x| Value::String(x.clone())).collect(),
-        )
+        let string = |x: &String| Value::String(x.clone());
+        self.set_values("fmi2SetString", VarType::String, vr, values, string)
     }
 
     fn get_state(&mut self) -> Result<SavedState, FmuError> {
