@@ -232,6 +232,19 @@ impl Row {
     }
 }
 
+/// `impl From<$param> for $binding`: a model's parameter is bound as `$binding::Param`, so
+/// the parameter names its variable wherever a binding is asked for (`Params`).
+macro_rules! bound_params {
+    ($param:ident => $binding:ident) => {
+        impl From<$param> for $binding {
+            fn from(p: $param) -> $binding {
+                $binding::Param(p)
+            }
+        }
+    };
+}
+pub(crate) use bound_params;
+
 /// A variable table under construction: value references are the row index.
 #[derive(Debug)]
 pub struct Table<B>(pub Vec<Variable<B>>);

@@ -15,6 +15,11 @@ use crate::models::trim_failure::trim_failed;
 const TRIM_REMEDY: &str = "choose another initial.vt_fps, initial.alt_ft, initial.gamma_rad or \
      aircraft.xcg, or set initial.trim_at_start = false and start from the initial.* values";
 
+/// A core error in the FMU's words (its message).
+fn text(e: impl core::fmt::Display) -> String {
+    e.to_string()
+}
+
 /// Trim a flat-Earth aircraft at the parameters' condition.
 fn trim_at<A: Trim>(a: &A, p: &Params<AircraftBinding>) -> Result<(A::State, A::Controls), String> {
     let t = acsim::trim(a, &p.trim_target(), &TrimOptions::default())
@@ -46,19 +51,15 @@ impl FmuAircraft for F16 {
         table::f16()
     }
     fn from_params(p: &Params<AircraftBinding>) -> Result<F16, String> {
-        let form = if p.int(AircraftParam::InertiaForm) == 1 {
-            InertiaForm::Exact
-        } else {
-            InertiaForm::PublishedRounded
-        };
-        Ok(F16::new()
+        let exact = p.int(AircraftParam::InertiaForm) == 1;
+        let form = [InertiaForm::PublishedRounded, InertiaForm::Exact][exact as usize];
+        let f16 = F16::new()
             .with_xcg(p.real(AircraftParam::Xcg))
-            .map_err(|e| e.to_string())?
-            .with_inertia(form))
+            .map_err(text)?;
+        Ok(f16.with_inertia(form))
     }
     fn with_wind(self, wind_ned_fps: [f64; 3]) -> Result<F16, String> {
-        self.with_wind_ned_fps(wind_ned_fps)
-            .map_err(|e| e.to_string())
+        self.with_wind_ned_fps(wind_ned_fps).map_err(text)
     }
     fn untrimmed_state(p: &Params<AircraftBinding>) -> Result<[f64; 13], String> {
         Ok(flat_untrimmed(p))
@@ -74,19 +75,15 @@ impl FmuAircraft for Transport {
         table::transport()
     }
     fn from_params(p: &Params<AircraftBinding>) -> Result<Transport, String> {
-        let config = if p.int(AircraftParam::Configuration) == 1 {
-            TransportConfig::Landing
-        } else {
-            TransportConfig::Clean
-        };
-        Ok(Transport::new()
+        let landing = p.int(AircraftParam::Configuration) == 1;
+        let config = [TransportConfig::Clean, TransportConfig::Landing][landing as usize];
+        let transport = Transport::new()
             .with_xcg(p.real(AircraftParam::Xcg))
-            .map_err(|e| e.to_string())?
-            .with_config(config))
+            .map_err(text)?;
+        Ok(transport.with_config(config))
     }
     fn with_wind(self, wind_ned_fps: [f64; 3]) -> Result<Transport, String> {
-        self.with_wind_ned_fps(wind_ned_fps)
-            .map_err(|e| e.to_string())
+        self.with_wind_ned_fps(wind_ned_fps).map_err(text)
     }
     fn untrimmed_state(p: &Params<AircraftBinding>) -> Result<[f64; 6], String> {
         let alpha = p.real(AircraftParam::Alpha);
@@ -144,7 +141,7 @@ impl FmuAircraft for RoundEarth<F16> {
                 p.real(AircraftParam::Lon),
                 0.0,
             )
-            .map_err(|e| e.to_string())
+            .map_err(text)
     }
     fn trimmed(&self, p: &Params<AircraftBinding>) -> Result<([f64; 15], [f64; 4]), String> {
         let (x, u) = trim_at(self.airframe(), p)?;
@@ -155,7 +152,7 @@ impl FmuAircraft for RoundEarth<F16> {
                 p.real(AircraftParam::Lon),
                 0.0,
             )
-            .map_err(|e| e.to_string())?;
+            .map_err(text)?;
         Ok((x, u))
     }
 }

@@ -12,7 +12,7 @@ use acsim::{defaults, Aircraft, EnvelopeLimit, EnvelopePolicy, SimConfig, Transp
 use acsim::{VarInfo, VarKind};
 
 use crate::model_description::{Identity, Model, DEFAULT_STEP_SIZE_S};
-use crate::variables::{Row, Start, Table, VarType, Variability, Variable};
+use crate::variables::{bound_params, Row, Start, Table, VarType, Variability, Variable};
 
 /// The aircraft FMUs' parameters (the same set for every aircraft; unused ones are not
 /// listed).
@@ -85,11 +85,7 @@ pub enum AircraftBinding {
 
 use AircraftParam as P;
 
-impl From<AircraftParam> for AircraftBinding {
-    fn from(p: AircraftParam) -> AircraftBinding {
-        AircraftBinding::Param(p)
-    }
-}
+bound_params!(AircraftParam => AircraftBinding);
 
 /// The row of parameter `p`: name, type, unit, limits and description.
 fn param_row(p: AircraftParam) -> Row {
@@ -321,37 +317,32 @@ fn solver_params() -> [(AircraftParam, Start); 5] {
 /// The F-16's table spec.
 pub fn f16_spec() -> TableSpec {
     use acsim::f16_model::{CONTROL_INFO, OUTPUT_INFO, STATE_INFO};
+    let severity = Severity::TABLE[Severity::None as usize].code as i32;
+    let own = [
+        (P::Xcg, Start::Real(defaults::STABLE_XCG)),
+        (P::Vt, Start::Real(600.0)),
+        (P::Alt, Start::Real(defaults::TRIM_ALT_FT)),
+        (P::Heading, Start::Real(0.0)),
+        (P::Gamma, Start::Real(0.0)),
+        (P::Alpha, Start::Real(0.0)),
+        (P::Power, Start::Real(0.0)),
+        (P::TrimAtStart, Start::Boolean(true)),
+        (P::InertiaForm, Start::Integer(0)),
+    ];
+    let equipment = [
+        (P::Actuators, Start::Boolean(false)),
+        (P::TurbulenceSeverity, Start::Integer(severity)),
+        (
+            P::TurbulenceSeed,
+            Start::Integer(defaults::TURBULENCE_SEED as i32),
+        ),
+    ];
     TableSpec {
         states: &STATE_INFO,
         controls: &CONTROL_INFO,
         outputs: &OUTPUT_INFO,
         control_starts: &[0.0; 4],
-        params: [
-            &[
-                (AircraftParam::Xcg, Start::Real(defaults::STABLE_XCG)),
-                (AircraftParam::Vt, Start::Real(600.0)),
-                (AircraftParam::Alt, Start::Real(defaults::TRIM_ALT_FT)),
-                (AircraftParam::Heading, Start::Real(0.0)),
-                (AircraftParam::Gamma, Start::Real(0.0)),
-                (AircraftParam::Alpha, Start::Real(0.0)),
-                (AircraftParam::Power, Start::Real(0.0)),
-                (AircraftParam::TrimAtStart, Start::Boolean(true)),
-                (AircraftParam::InertiaForm, Start::Integer(0)),
-            ][..],
-            &solver_params(),
-            &[
-                (AircraftParam::Actuators, Start::Boolean(false)),
-                (
-                    AircraftParam::TurbulenceSeverity,
-                    Start::Integer(Severity::TABLE[Severity::None as usize].code as i32),
-                ),
-                (
-                    AircraftParam::TurbulenceSeed,
-                    Start::Integer(defaults::TURBULENCE_SEED as i32),
-                ),
-            ],
-        ]
-        .concat(),
+        params: [&own[..], &solver_params(), &equipment].concat(),
         feedthrough: F16_FEEDTHROUGH,
     }
 }
@@ -380,24 +371,21 @@ pub fn f16_round_spec() -> TableSpec {
 /// The transport's table spec.
 pub fn transport_spec() -> TableSpec {
     use acsim::transport::{CONTROL_INFO, OUTPUT_INFO, STATE_INFO};
+    let own = [
+        (P::Xcg, Start::Real(0.25)),
+        (P::Configuration, Start::Integer(0)),
+        (P::Vt, Start::Real(500.0)),
+        (P::Alt, Start::Real(0.0)),
+        (P::Gamma, Start::Real(0.0)),
+        (P::Alpha, Start::Real(0.0)),
+        (P::TrimAtStart, Start::Boolean(true)),
+    ];
     TableSpec {
         states: &STATE_INFO,
         controls: &CONTROL_INFO,
         outputs: &OUTPUT_INFO,
         control_starts: &[0.0; 2],
-        params: [
-            &[
-                (AircraftParam::Xcg, Start::Real(0.25)),
-                (AircraftParam::Configuration, Start::Integer(0)),
-                (AircraftParam::Vt, Start::Real(500.0)),
-                (AircraftParam::Alt, Start::Real(0.0)),
-                (AircraftParam::Gamma, Start::Real(0.0)),
-                (AircraftParam::Alpha, Start::Real(0.0)),
-                (AircraftParam::TrimAtStart, Start::Boolean(true)),
-            ][..],
-            &solver_params(),
-        ]
-        .concat(),
+        params: [&own[..], &solver_params()].concat(),
         // Thrust = f(VT)·throttle: direct feedthrough.
         feedthrough: &[("thrust_lbf", &["throttle"])],
     }
@@ -412,61 +400,57 @@ const AIRCRAFT_ABOUT: &str =
     fmi2Terminated is true, fmi2LastSuccessfulTime the end time) on ground contact and, if \
     <code>solver.stop_on_envelope_exit</code> is on, on leaving the data envelope.";
 
+/// The model `identifier` described by `description`, its table built from the spec and the
+/// data envelope `table` gives, made once in `cell`. (A lazily computed constant: immutable once
+/// built, shared by all instances; there is no mutable global state.)
 fn aircraft_model(
+    cell: &'static OnceLock<Model<AircraftBinding>>,
     identifier: &'static str,
     description: &'static str,
-    spec: &TableSpec,
-    envelope: &[EnvelopeLimit],
-) -> Model<AircraftBinding> {
-    let id = Identity {
-        identifier,
-        description,
-        about: AIRCRAFT_ABOUT,
-    };
-    let names = (spec.states, spec.controls);
-    Model::new(id, build(spec, envelope), names, DEFAULT_STEP_SIZE_S)
+    table: impl FnOnce() -> (TableSpec, Vec<EnvelopeLimit>),
+) -> &'static Model<AircraftBinding> {
+    cell.get_or_init(|| {
+        let id = Identity {
+            identifier,
+            description,
+            about: AIRCRAFT_ABOUT,
+        };
+        let (spec, envelope) = table();
+        let names = (spec.states, spec.controls);
+        Model::new(id, build(&spec, &envelope), names, DEFAULT_STEP_SIZE_S)
+    })
 }
 
-/// The F-16 model. (A lazily computed constant: immutable once built, shared by all
-/// instances; there is no mutable global state.)
+/// The F-16 model.
 pub fn f16() -> &'static Model<AircraftBinding> {
     static M: OnceLock<Model<AircraftBinding>> = OnceLock::new();
-    M.get_or_init(|| {
-        aircraft_model(
-            "F16",
-            "Stevens & Lewis nonlinear F-16 (NASA TP-1538 aerodynamics), flat Earth, 6-DOF + engine lag; \
-             units of the book (ft, lbf, slug, rad; surfaces in deg) declared with SI factors",
-            &f16_spec(),
-            F16::new().envelope(),
-        )
-    })
+    let about = "Stevens & Lewis nonlinear F-16 (NASA TP-1538 aerodynamics), flat Earth, 6-DOF + \
+        engine lag; units of the book (ft, lbf, slug, rad; surfaces in deg) declared with SI factors";
+    let envelope = || F16::new().envelope().to_vec();
+    aircraft_model(&M, "F16", about, || (f16_spec(), envelope()))
 }
 
 /// The transport model.
 pub fn transport() -> &'static Model<AircraftBinding> {
     static M: OnceLock<Model<AircraftBinding>> = OnceLock::new();
-    M.get_or_init(|| {
-        aircraft_model(
-            "Transport",
-            "Stevens & Lewis generic transport aircraft, longitudinal 3-DOF with analytic aerodynamics; \
-             units of the book (ft, lbf, rad; elevator in deg) declared with SI factors",
-            &transport_spec(),
-            Transport::new().envelope(),
-        )
-    })
+    let about = "Stevens & Lewis generic transport aircraft, longitudinal 3-DOF with analytic \
+        aerodynamics; units of the book (ft, lbf, rad; elevator in deg) declared with SI factors";
+    let envelope = || Transport::new().envelope().to_vec();
+    aircraft_model(&M, "Transport", about, || (transport_spec(), envelope()))
 }
 
 /// The F-16 over the round, rotating Earth.
 pub fn f16_round() -> &'static Model<AircraftBinding> {
     static M: OnceLock<Model<AircraftBinding>> = OnceLock::new();
-    M.get_or_init(|| {
-        aircraft_model(
-            "F16Round",
-            "Stevens & Lewis nonlinear F-16 over the round, rotating WGS-84 Earth (J2 gravity; ECI position, \
-             body velocity relative to the Earth, attitude quaternion); same aerodynamics and engine as F16; \
-             outputs geodetic latitude, longitude, height, NED velocity and Euler angles",
-            &f16_round_spec(),
-            acsim::round_earth::RoundEarth::new(F16::new()).envelope(),
-        )
-    })
+    let about =
+        "Stevens & Lewis nonlinear F-16 over the round, rotating WGS-84 Earth (J2 gravity; \
+        ECI position, body velocity relative to the Earth, attitude quaternion); same aerodynamics \
+        and engine as F16; outputs geodetic latitude, longitude, height, NED velocity and Euler \
+        angles";
+    let envelope = || {
+        acsim::round_earth::RoundEarth::new(F16::new())
+            .envelope()
+            .to_vec()
+    };
+    aircraft_model(&M, "F16Round", about, || (f16_round_spec(), envelope()))
 }

@@ -8,7 +8,7 @@ use acsim::autopilot::{AutopilotInputs, GainInfo, GAINS};
 use acsim::defaults;
 
 use crate::model_description::{Identity, Model};
-use crate::variables::{Row, Start, Table, VarType, Variability, Variable};
+use crate::variables::{bound_params, Row, Start, Table, VarType, Variability, Variable};
 
 /// The FMU unit of gain `g` (a key of `units::UNITS`): the core's unit, written in the
 /// units the XML declares; `None` for a ratio of like units (deg/deg).
@@ -129,18 +129,14 @@ pub enum AutopilotBinding {
     State(usize),
 }
 
-impl From<AutopilotParam> for AutopilotBinding {
-    fn from(p: AutopilotParam) -> AutopilotBinding {
-        AutopilotBinding::Param(p)
-    }
-}
+bound_params!(AutopilotParam => AutopilotBinding);
 
 /// The row of parameter `p`.
 fn param_row(p: AutopilotParam) -> Row {
     use AutopilotParam::*;
     let r = VarType::Real;
     #[rustfmt::skip]
-    let row = match p {
+    return match p {
         SampleTime => Row::parameter("sample_time_s", r, "controller sample time; fmi2DoStep must advance a whole number of samples").unit(Some("s")).range(Some(0.0), None).positive(),
         Gain(i) => {
             let g = &GAINS[i];
@@ -153,7 +149,6 @@ fn param_row(p: AutopilotParam) -> Row {
         TrimXcg => Row::parameter("trim.xcg", r, "feed-forward trim c.g. position, fraction of the mean aerodynamic chord").range(Some(0.0), Some(1.0)),
         TrimHeading => Row::parameter("trim.heading_rad", r, "feed-forward trim heading (the trim does not depend on it; it sets the default heading command)").unit(Some("rad")),
     };
-    row
 }
 
 /// The autopilot's table: the measurement and command inputs, the parameters (sample time,
