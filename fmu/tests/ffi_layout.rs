@@ -29,31 +29,25 @@ fn scalar_types_match_the_header() {
 
 #[test]
 fn enum_values_match_the_header() {
-    let statuses = [
-        (Fmi2Status::Ok, h::fmi2Status_fmi2OK),
-        (Fmi2Status::Warning, h::fmi2Status_fmi2Warning),
-        (Fmi2Status::Discard, h::fmi2Status_fmi2Discard),
-        (Fmi2Status::Error, h::fmi2Status_fmi2Error),
-        (Fmi2Status::Fatal, h::fmi2Status_fmi2Fatal),
-        (Fmi2Status::Pending, h::fmi2Status_fmi2Pending),
-    ];
-    for (ours, theirs) in statuses {
-        assert_eq!(ours as u32, theirs, "{ours:?}");
+    // Each of our values equal to the header's.
+    macro_rules! same_values {
+        ($($ours:expr => $theirs:expr,)*) => {$(
+            assert_eq!($ours as u32, $theirs, stringify!($ours));
+        )*};
     }
-    assert_eq!(FMI2_CO_SIMULATION as u32, h::fmi2Type_fmi2CoSimulation);
-    assert_eq!(
-        FMI2_DO_STEP_STATUS as u32,
-        h::fmi2StatusKind_fmi2DoStepStatus
+    same_values!(
+        Fmi2Status::Ok => h::fmi2Status_fmi2OK,
+        Fmi2Status::Warning => h::fmi2Status_fmi2Warning,
+        Fmi2Status::Discard => h::fmi2Status_fmi2Discard,
+        Fmi2Status::Error => h::fmi2Status_fmi2Error,
+        Fmi2Status::Fatal => h::fmi2Status_fmi2Fatal,
+        Fmi2Status::Pending => h::fmi2Status_fmi2Pending,
+        FMI2_CO_SIMULATION => h::fmi2Type_fmi2CoSimulation,
+        FMI2_DO_STEP_STATUS => h::fmi2StatusKind_fmi2DoStepStatus,
+        FMI2_PENDING_STATUS => h::fmi2StatusKind_fmi2PendingStatus,
+        FMI2_LAST_SUCCESSFUL_TIME => h::fmi2StatusKind_fmi2LastSuccessfulTime,
+        FMI2_TERMINATED => h::fmi2StatusKind_fmi2Terminated,
     );
-    assert_eq!(
-        FMI2_PENDING_STATUS as u32,
-        h::fmi2StatusKind_fmi2PendingStatus
-    );
-    assert_eq!(
-        FMI2_LAST_SUCCESSFUL_TIME as u32,
-        h::fmi2StatusKind_fmi2LastSuccessfulTime
-    );
-    assert_eq!(FMI2_TERMINATED as u32, h::fmi2StatusKind_fmi2Terminated);
 }
 
 #[test]
@@ -62,22 +56,18 @@ fn callback_struct_layout_matches_the_header() {
     type Theirs = h::fmi2CallbackFunctions;
     assert_eq!(size_of::<Ours>(), size_of::<Theirs>());
     assert_eq!(align_of::<Ours>(), align_of::<Theirs>());
-    assert_eq!(offset_of!(Ours, logger), offset_of!(Theirs, logger));
-    assert_eq!(
-        offset_of!(Ours, allocate_memory),
-        offset_of!(Theirs, allocateMemory)
-    );
-    assert_eq!(
-        offset_of!(Ours, free_memory),
-        offset_of!(Theirs, freeMemory)
-    );
-    assert_eq!(
-        offset_of!(Ours, step_finished),
-        offset_of!(Theirs, stepFinished)
-    );
-    assert_eq!(
-        offset_of!(Ours, component_environment),
-        offset_of!(Theirs, componentEnvironment)
+    // Each field of ours at the offset of the header's field of that name.
+    macro_rules! same_offsets {
+        ($($ours:ident = $theirs:ident),*) => {$(
+            assert_eq!(offset_of!(Ours, $ours), offset_of!(Theirs, $theirs), stringify!($ours));
+        )*};
+    }
+    same_offsets!(
+        logger = logger,
+        allocate_memory = allocateMemory,
+        free_memory = freeMemory,
+        step_finished = stepFinished,
+        component_environment = componentEnvironment
     );
 }
 

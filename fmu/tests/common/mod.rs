@@ -11,45 +11,33 @@ use acsim_fmu::export::*;
 use acsim_fmu::fmi2::ffi::*;
 use acsim_fmu::Model;
 
+/// The F-16's controls, in core control order, each behind `prefix`.
+macro_rules! f16_controls {
+    ($prefix:literal) => {
+        [
+            concat!($prefix, "throttle"),
+            concat!($prefix, "elevator_deg"),
+            concat!($prefix, "aileron_deg"),
+            concat!($prefix, "rudder_deg"),
+        ]
+    };
+}
+
 /// The F-16 FMU's control inputs (core control order).
-pub const INPUTS: [&str; 4] = [
-    "input.throttle",
-    "input.elevator_deg",
-    "input.aileron_deg",
-    "input.rudder_deg",
-];
+pub const INPUTS: [&str; 4] = f16_controls!("input.");
 /// The trimmed controls the F-16 FMU outputs.
-pub const TRIMS: [&str; 4] = [
-    "trim.throttle",
-    "trim.elevator_deg",
-    "trim.aileron_deg",
-    "trim.rudder_deg",
-];
+pub const TRIMS: [&str; 4] = f16_controls!("trim.");
 /// The control positions the F-16 sees.
-pub const SURFACES: [&str; 4] = [
-    "surface.throttle",
-    "surface.elevator_deg",
-    "surface.aileron_deg",
-    "surface.rudder_deg",
-];
+pub const SURFACES: [&str; 4] = f16_controls!("surface.");
 /// The autopilot FMU's commands (F-16 control order).
-pub const COMMANDS: [&str; 4] = [
-    "command.throttle",
-    "command.elevator_deg",
-    "command.aileron_deg",
-    "command.rudder_deg",
-];
+pub const COMMANDS: [&str; 4] = f16_controls!("command.");
 
 /// The F-16 at the FMU's default condition (xcg 0.3, trimmed level at 600 ft/s and
 /// 10 000 ft), and its trim.
 pub fn trimmed_f16() -> (F16, TrimPoint<F16>) {
     let a = F16::new().with_xcg(0.3).unwrap();
-    let t = trim(
-        &a,
-        &TrimTarget::level(600.0, 10_000.0),
-        &TrimOptions::default(),
-    )
-    .unwrap();
+    let level = TrimTarget::level(600.0, 10_000.0);
+    let t = trim(&a, &level, &TrimOptions::default()).unwrap();
     (a, t)
 }
 
