@@ -609,6 +609,16 @@ statuses! {
     fmi2GetBooleanStatus: GetBooleanStatus, get_boolean_status, Fmi2Boolean;
 }
 
+/// A status getter with no kind to report: an error naming the `kind` asked for and `why`.
+fn no_status(c: Fmi2Component, f: Fun, kind: Fmi2StatusKind, why: &str) -> Fmi2Status {
+    call(c, f, |_| {
+        Err(FmuError::InvalidArgument {
+            function: f.name(),
+            problem: format!("status kind {kind}: {why}"),
+        })
+    })
+}
+
 /// `fmi2GetIntegerStatus` (no integer status kinds exist in FMI 2.0).
 #[no_mangle]
 pub unsafe extern "C" fn fmi2GetIntegerStatus(
@@ -616,12 +626,8 @@ pub unsafe extern "C" fn fmi2GetIntegerStatus(
     kind: Fmi2StatusKind,
     _value: *mut Fmi2Integer,
 ) -> Fmi2Status {
-    call(c, Fun::GetIntegerStatus, |_| {
-        Err(FmuError::InvalidArgument {
-            function: "fmi2GetIntegerStatus",
-            problem: format!("status kind {kind}: FMI 2.0 defines no integer status"),
-        })
-    })
+    let why = "FMI 2.0 defines no integer status";
+    no_status(c, Fun::GetIntegerStatus, kind, why)
 }
 
 /// `fmi2GetStringStatus` (`fmi2PendingStatus` never applies: steps are synchronous).
@@ -631,12 +637,7 @@ pub unsafe extern "C" fn fmi2GetStringStatus(
     kind: Fmi2StatusKind,
     _value: *mut Fmi2String,
 ) -> Fmi2Status {
-    call(c, Fun::GetStringStatus, |_| {
-        Err(FmuError::InvalidArgument {
-            function: "fmi2GetStringStatus",
-            problem: format!("status kind {kind}: no step is ever pending"),
-        })
-    })
+    no_status(c, Fun::GetStringStatus, kind, "no step is ever pending")
 }
 
 #[allow(dead_code)]
