@@ -76,9 +76,11 @@ fn store_controls<A: FmuAircraft>(p: &P, input_vr: &[usize]) -> A::Controls {
 
 /// The flight setup the parameters describe, as the core's plain-data spec: the
 /// actuators, the turbulence and its seed, the simulation settings, the wind and the start
-/// `(x, u)` at `t0_s` (in `A`'s own state form). The FMU makes its aircraft (of the static
-/// type `A`), wind and start itself — trim failures in its own words, inputs the master set
-/// replacing the trimmed controls — and builds the simulation with the core's `equip`.
+/// `(x, u)` at `t0_s`. The FMU makes its aircraft (of the static type `A`), wind and start
+/// itself — trim failures in its own words, inputs the master set replacing the trimmed
+/// controls, the round-Earth start already placed, so `x` is in `A`'s own state form (not
+/// the flat form `fly` converts) — and builds the simulation with the core's `equip`, which
+/// reads the equipment, the settings and the start time.
 fn flight_spec<A: FmuAircraft>(p: &P, x: &A::State, u: &A::Controls, t0_s: f64) -> FlightSpec {
     FlightSpec {
         equations: A::EQUATIONS,
