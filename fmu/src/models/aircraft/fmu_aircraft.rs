@@ -1,7 +1,7 @@
 //! The aircraft an FMU can fly ([`FmuAircraft`]): the F-16, the transport and the F-16 over
 //! the round Earth, each with its model and how the parameters make it, trim it and start it.
 
-use acsim::actuator::Actuator;
+use acsim::dynamics::Equations;
 use acsim::round_earth::RoundEarth;
 use acsim::trim::{Trim, TrimOptions};
 use acsim::{Aircraft, InertiaForm, Transport, TransportConfig, F16};
@@ -15,6 +15,11 @@ use crate::models::trim_failure::trim_failed;
 const TRIM_REMEDY: &str = "choose another initial.vt_fps, initial.alt_ft, initial.gamma_rad or \
      aircraft.xcg, or set initial.trim_at_start = false and start from the initial.* values";
 
+/// A core error in the FMU's words (its message).
+fn text(e: impl core::fmt::Display) -> String {
+    e.to_string()
+}
+
 /// Trim a flat-Earth aircraft at the parameters' condition.
 fn trim_at<A: Trim>(a: &A, p: &Params<AircraftBinding>) -> Result<(A::State, A::Controls), String> {
     let t = acsim::trim(a, &p.trim_target(), &TrimOptions::default())
@@ -25,6 +30,8 @@ fn trim_at<A: Trim>(a: &A, p: &Params<AircraftBinding>) -> Result<(A::State, A::
 /// An aircraft the FMU can fly: its model, and how parameters make the aircraft, its trim
 /// and its untrimmed initial state.
 pub trait FmuAircraft: Aircraft + 'static {
+    /// The equations of motion it flies.
+    const EQUATIONS: Equations;
     /// The model (variable table, GUID, description).
     fn model() -> &'static Model<AircraftBinding>;
     /// The aircraft for the parameters.
@@ -36,34 +43,23 @@ pub trait FmuAircraft: Aircraft + 'static {
         -> Result<(Self::State, Self::Controls), String>;
     /// The same aircraft in a steady wind `[north, east, down]`, ft/s.
     fn with_wind(self, wind_ned_fps: [f64; 3]) -> Result<Self, String>;
-    /// The actuators selected by the `aircraft.actuators` parameter (none if it has none).
-    fn actuators(&self) -> Vec<Option<Actuator>> {
-        Vec::new()
-    }
-    /// The wingspan the Dryden angular gusts use, ft (`None`: no turbulence parameters).
-    fn span_ft(&self) -> Option<f64> {
-        None
-    }
 }
 
 impl FmuAircraft for F16 {
+    const EQUATIONS: Equations = Equations::FlatEuler;
     fn model() -> &'static Model<AircraftBinding> {
         table::f16()
     }
     fn from_params(p: &Params<AircraftBinding>) -> Result<F16, String> {
-        let form = if p.int(AircraftParam::InertiaForm) == 1 {
-            InertiaForm::Exact
-        } else {
-            InertiaForm::PublishedRounded
-        };
-        Ok(F16::new()
+        let exact = p.int(AircraftParam::InertiaForm) == 1;
+        let form = [InertiaForm::PublishedRounded, InertiaForm::Exact][exact as usize];
+        let f16 = F16::new()
             .with_xcg(p.real(AircraftParam::Xcg))
-            .map_err(|e| e.to_string())?
-            .with_inertia(form))
+            .map_err(text)?;
+        Ok(f16.with_inertia(form))
     }
     fn with_wind(self, wind_ned_fps: [f64; 3]) -> Result<F16, String> {
-        self.with_wind_ned_fps(wind_ned_fps)
-            .map_err(|e| e.to_string())
+        self.with_wind_ned_fps(wind_ned_fps).map_err(text)
     }
     fn untrimmed_state(p: &Params<AircraftBinding>) -> Result<[f64; 13], String> {
         Ok(flat_untrimmed(p))
@@ -71,32 +67,23 @@ impl FmuAircraft for F16 {
     fn trimmed(&self, p: &Params<AircraftBinding>) -> Result<([f64; 13], [f64; 4]), String> {
         trim_at(self, p)
     }
-    fn actuators(&self) -> Vec<Option<Actuator>> {
-        acsim::actuator::f16_actuators()
-    }
-    fn span_ft(&self) -> Option<f64> {
-        Some(self.data().constants.span_ft)
-    }
 }
 
 impl FmuAircraft for Transport {
+    const EQUATIONS: Equations = Equations::FlatEuler;
     fn model() -> &'static Model<AircraftBinding> {
         table::transport()
     }
     fn from_params(p: &Params<AircraftBinding>) -> Result<Transport, String> {
-        let config = if p.int(AircraftParam::Configuration) == 1 {
-            TransportConfig::Landing
-        } else {
-            TransportConfig::Clean
-        };
-        Ok(Transport::new()
+        let landing = p.int(AircraftParam::Configuration) == 1;
+        let config = [TransportConfig::Clean, TransportConfig::Landing][landing as usize];
+        let transport = Transport::new()
             .with_xcg(p.real(AircraftParam::Xcg))
-            .map_err(|e| e.to_string())?
-            .with_config(config))
+            .map_err(text)?;
+        Ok(transport.with_config(config))
     }
     fn with_wind(self, wind_ned_fps: [f64; 3]) -> Result<Transport, String> {
-        self.with_wind_ned_fps(wind_ned_fps)
-            .map_err(|e| e.to_string())
+        self.with_wind_ned_fps(wind_ned_fps).map_err(text)
     }
     fn untrimmed_state(p: &Params<AircraftBinding>) -> Result<[f64; 6], String> {
         let alpha = p.real(AircraftParam::Alpha);
@@ -133,6 +120,7 @@ fn flat_untrimmed(p: &Params<AircraftBinding>) -> [f64; 13] {
 /// local air, so the round-Earth flight starts close to, not exactly at, equilibrium (the
 /// Coriolis and curvature terms are not trimmed out).
 impl FmuAircraft for RoundEarth<F16> {
+    const EQUATIONS: Equations = Equations::RoundEarth;
     fn model() -> &'static Model<AircraftBinding> {
         table::f16_round()
     }
@@ -153,7 +141,7 @@ impl FmuAircraft for RoundEarth<F16> {
                 p.real(AircraftParam::Lon),
                 0.0,
             )
-            .map_err(|e| e.to_string())
+            .map_err(text)
     }
     fn trimmed(&self, p: &Params<AircraftBinding>) -> Result<([f64; 15], [f64; 4]), String> {
         let (x, u) = trim_at(self.airframe(), p)?;
@@ -164,13 +152,7 @@ impl FmuAircraft for RoundEarth<F16> {
                 p.real(AircraftParam::Lon),
                 0.0,
             )
-            .map_err(|e| e.to_string())?;
+            .map_err(text)?;
         Ok((x, u))
-    }
-    fn actuators(&self) -> Vec<Option<Actuator>> {
-        acsim::actuator::f16_actuators()
-    }
-    fn span_ft(&self) -> Option<f64> {
-        Some(self.airframe().data().constants.span_ft)
     }
 }
