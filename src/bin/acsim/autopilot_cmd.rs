@@ -120,17 +120,7 @@ fn write_csv(w: &mut impl std::io::Write, run: &[Sample]) -> std::io::Result<()>
     header.extend(["alt_cmd_ft", "heading_cmd_deg", "vt_cmd_fps"].map(String::from));
     writeln!(w, "{}", header.join(","))?;
     for s in run {
-        let mut row = vec![s.t_s];
-        row.extend(s.state);
-        row.extend(s.surfaces);
-        row.extend(s.controls);
-        row.push(s.an_g);
-        row.extend([
-            s.commands.alt_cmd_ft,
-            s.commands.heading_cmd_deg,
-            s.commands.vt_cmd_fps,
-        ]);
-        let cells: Vec<String> = row.iter().map(f64::to_string).collect();
+        let cells: Vec<String> = s.row().iter().map(f64::to_string).collect();
         writeln!(w, "{}", cells.join(","))?;
     }
     Ok(())
