@@ -51,8 +51,10 @@ impl FmuAircraft for F16 {
         table::f16()
     }
     fn from_params(p: &Params<AircraftBinding>) -> Result<F16, String> {
-        let exact = p.int(AircraftParam::InertiaForm) == 1;
-        let form = [InertiaForm::PublishedRounded, InertiaForm::Exact][exact as usize];
+        let form = match p.int(AircraftParam::InertiaForm) {
+            1 => InertiaForm::Exact,
+            _ => InertiaForm::PublishedRounded,
+        };
         let f16 = F16::new()
             .with_xcg(p.real(AircraftParam::Xcg))
             .map_err(text)?;
@@ -75,8 +77,10 @@ impl FmuAircraft for Transport {
         table::transport()
     }
     fn from_params(p: &Params<AircraftBinding>) -> Result<Transport, String> {
-        let landing = p.int(AircraftParam::Configuration) == 1;
-        let config = [TransportConfig::Clean, TransportConfig::Landing][landing as usize];
+        let config = match p.int(AircraftParam::Configuration) {
+            1 => TransportConfig::Landing,
+            _ => TransportConfig::Clean,
+        };
         let transport = Transport::new()
             .with_xcg(p.real(AircraftParam::Xcg))
             .map_err(text)?;
