@@ -470,8 +470,9 @@ impl Task {
         };
         let mut e = [0.0; MAX_TERMS];
         reason = def.errors(&info, &mut ep.goal, &mut e);
+        let terms = def.rewards();
         let mut t = [0.0; MAX_TERMS];
-        for ((t, term), e) in t.iter_mut().zip(def.rewards()).zip(e) {
+        for ((t, term), e) in t.iter_mut().zip(terms).zip(e) {
             *t = term.value(e);
         }
         if reason == Reason::Running || reason == Reason::Success {
@@ -481,9 +482,8 @@ impl Task {
         ep.terms = t;
         ep.reason = reason;
         ep.refresh();
-        let n = def.rewards().len();
         StepOutcome {
-            reward: t[..n].iter().sum(),
+            reward: t[..terms.len()].iter().sum(),
             terminated: reason != Reason::Running,
         }
     }
