@@ -268,4 +268,13 @@ impl DataError {
             problem: problem.into(),
         }
     }
+
+    /// The first non-finite of the run-time inputs `values` (named by `names`, in order) as
+    /// [`DataError::InvalidInput`]; `Ok` when all are finite.
+    pub fn finite_inputs(names: &[&str], values: &[f64]) -> Result<(), DataError> {
+        match values.iter().position(|v| !v.is_finite()) {
+            None => Ok(()),
+            Some(i) => Err(DataError::input(names[i], values[i], "must be finite")),
+        }
+    }
 }

@@ -110,22 +110,14 @@ impl Gust {
             "gust_r_rps",
         ];
         let all = [self.velocity_body_fps, self.rate_body_rps].concat();
-        match all.iter().position(|w| !w.is_finite()) {
-            None => Ok(self),
-            Some(i) => Err(DataError::input(NAMES[i], all[i], "must be finite")),
-        }
+        DataError::finite_inputs(&NAMES, &all)?;
+        Ok(self)
     }
 }
 
 /// Validate a steady wind (NED, ft/s): every component finite.
 pub(crate) fn check_wind(wind_ned_fps: [f64; 3]) -> Result<[f64; 3], DataError> {
     const NAMES: [&str; 3] = ["wind_north_fps", "wind_east_fps", "wind_down_fps"];
-    match wind_ned_fps.iter().position(|w| !w.is_finite()) {
-        None => Ok(wind_ned_fps),
-        Some(i) => Err(DataError::input(
-            NAMES[i],
-            wind_ned_fps[i],
-            "must be finite",
-        )),
-    }
+    DataError::finite_inputs(&NAMES, &wind_ned_fps)?;
+    Ok(wind_ned_fps)
 }

@@ -205,10 +205,7 @@ impl F16 {
     /// The same aircraft with its pilot station (where `an_pilot_g` is sensed) at body
     /// position `r_ft` from the c.g. (each component finite).
     pub fn with_pilot_station_ft(mut self, r_ft: [f64; 3]) -> Result<F16, DataError> {
-        if let Some(i) = r_ft.iter().position(|v| !v.is_finite()) {
-            let name = ["pilot_x_ft", "pilot_y_ft", "pilot_z_ft"][i];
-            return Err(DataError::input(name, r_ft[i], "must be finite"));
-        }
+        DataError::finite_inputs(&["pilot_x_ft", "pilot_y_ft", "pilot_z_ft"], &r_ft)?;
         self.pilot_station_ft = r_ft;
         Ok(self)
     }
