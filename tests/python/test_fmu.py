@@ -103,9 +103,15 @@ def vrs(md, names: list[str]) -> list[int]:  # noqa: ANN001
     return [by_name[n] for n in names]
 
 
-def slave(md, d: Path, name: str = "inst", init: bool = True, start: dict | None = None) -> FMU2Slave:  # noqa: ANN001
-    fmu = FMU2Slave(guid=md.guid, unzipDirectory=str(d), modelIdentifier=md.coSimulation.modelIdentifier,
-                    instanceName=name)
+def load(md, d: Path, name: str = "inst") -> FMU2Slave:  # noqa: ANN001
+    """The FMU's library loaded by fmpy. Call it from one thread only: fmpy changes the
+    process's working directory around the load and back, which threads would race on (and
+    leave the process in the extracted folder, deleted with the fixture)."""
+    return FMU2Slave(guid=md.guid, unzipDirectory=str(d), modelIdentifier=md.coSimulation.modelIdentifier,
+                     instanceName=name)
+
+
+def instantiate(fmu: FMU2Slave, md, init: bool = True, start: dict | None = None) -> FMU2Slave:  # noqa: ANN001
     fmu.instantiate(callbacks=CALLBACKS, loggingOn=False)
     if init:
         fmu.setupExperiment(startTime=0.0)
@@ -114,6 +120,10 @@ def slave(md, d: Path, name: str = "inst", init: bool = True, start: dict | None
             fmu.setReal(vrs(md, [k]), [v])
         fmu.exitInitializationMode()
     return fmu
+
+
+def slave(md, d: Path, name: str = "inst", init: bool = True, start: dict | None = None) -> FMU2Slave:  # noqa: ANN001
+    return instantiate(load(md, d, name), md, init, start)
 
 
 def fly(fmu: FMU2Slave, md, t0: float, n: int, elevator=None) -> np.ndarray:  # noqa: ANN001
@@ -358,20 +368,24 @@ def test_percent_signs_in_log_text_reach_the_logger_verbatim(md, f16_dir: Path) 
 def test_four_instances_on_four_threads_equal_serial_runs(md, f16_dir: Path) -> None:  # noqa: ANN001
     xcgs = [0.25, 0.3, 0.35, 0.3]
 
-    def run(i: int, out: list) -> None:  # noqa: ANN001
-        fmu = slave(md, f16_dir, name=f"t{i}", start={"aircraft.xcg": xcgs[i]})
+    def run(fmu: FMU2Slave, i: int, out: list) -> None:  # noqa: ANN001
+        instantiate(fmu, md, start={"aircraft.xcg": xcgs[i]})
         out[i] = fly(fmu, md, 0.0, 200, doublet)
         fmu.fmi2FreeInstance(fmu.component)
 
     serial: list = [None] * 4
     for i in range(4):
-        run(i, serial)
+        run(load(md, f16_dir, f"s{i}"), i, serial)
     parallel: list = [None] * 4
-    threads = [threading.Thread(target=run, args=(i, parallel)) for i in range(4)]
+    # Loaded here, instantiated, flown and freed on the threads.
+    fmus = [load(md, f16_dir, f"t{i}") for i in range(4)]
+    threads = [threading.Thread(target=run, args=(fmus[i], i, parallel)) for i in range(4)]
     for t in threads:
         t.start()
+    cwd = os.getcwd()
     for t in threads:
         t.join()
+    assert os.getcwd() == cwd
     for s, p in zip(serial, parallel):
         np.testing.assert_array_equal(p, s)
     assert not np.array_equal(serial[0], serial[1])
