@@ -66,39 +66,45 @@ pub const STATE_INFO: [VarInfo; RIGID_BODY_STATES] = [
     var("alt_ft", "ft", "altitude (positive up)"),
 ];
 
+use crate::math::elementary::sin_cos;
+use crate::math::lane::Lane;
 use crate::model::aircraft::{var, VarInfo, VarKind};
 use crate::model::loads::{ForcesMoments, MassProperties};
 use crate::model::pose::PoseSource;
 
 /// Rates of the rigid-body states plus the specific force (what an accelerometer at the
-/// c.g. measures), body axes, ft/s².
+/// c.g. measures), body axes, ft/s² — per lane for a block of lanes.
 #[derive(Debug, Clone, Copy, PartialEq)]
-pub struct RigidBodyRates {
+pub struct RigidBodyRates<L = f64> {
     /// Derivatives of the 12 rigid-body states, in [`idx`] order.
-    pub xdot: [f64; RIGID_BODY_STATES],
+    pub xdot: [L; RIGID_BODY_STATES],
     /// Specific force along body x, ft/s².
-    pub ax_fps2: f64,
+    pub ax_fps2: L,
     /// Specific force along body y, ft/s².
-    pub ay_fps2: f64,
+    pub ay_fps2: L,
     /// Specific force along body z, ft/s².
-    pub az_fps2: f64,
+    pub az_fps2: L,
 }
 
 /// The flat-Earth equations of motion, transcribed from the book's subroutine F
 /// (force equations in body axes, converted to VT, α, β rates; Euler kinematics;
-/// navigation with altitude positive up).
+/// navigation with altitude positive up), for one aircraft or a block of lanes.
 ///
 /// `x` holds at least the 12 rigid-body states in [`idx`] order. The caller guarantees
 /// `VT > 0`, `|β| < 90°` and `|θ| < 90°`.
-#[inline]
-pub fn flat_earth(x: &[f64], fm: &ForcesMoments, mp: &MassProperties) -> RigidBodyRates {
+#[inline(always)]
+pub fn flat_earth<L: Lane>(
+    x: &[L],
+    fm: &ForcesMoments<L>,
+    mp: &MassProperties,
+) -> RigidBodyRates<L> {
     let vt = x[idx::VT];
-    // libm's sincos shares one argument reduction between sin and cos (std calls both).
-    let (sa, ca) = libm::sincos(x[idx::ALPHA]);
-    let (sb, cbta) = libm::sincos(x[idx::BETA]);
-    let (sph, cph) = libm::sincos(x[idx::PHI]);
-    let (sth, cth) = libm::sincos(x[idx::THETA]);
-    let (spsi, cpsi) = libm::sincos(x[idx::PSI]);
+    // One argument reduction serves each angle's sine and cosine.
+    let (sa, ca) = sin_cos(x[idx::ALPHA]);
+    let (sb, cbta) = sin_cos(x[idx::BETA]);
+    let (sph, cph) = sin_cos(x[idx::PHI]);
+    let (sth, cth) = sin_cos(x[idx::THETA]);
+    let (spsi, cpsi) = sin_cos(x[idx::PSI]);
     let (p, q, r) = (x[idx::P], x[idx::Q], x[idx::R]);
     let g = mp.g_fps2;
     let rm = mp.inv_mass_per_slug;
@@ -107,20 +113,20 @@ pub fn flat_earth(x: &[f64], fm: &ForcesMoments, mp: &MassProperties) -> RigidBo
     let v = vt * sb;
     let w = vt * sa * cbta;
 
-    let ax = rm * fm.fx_lbf;
-    let ay = rm * fm.fy_lbf;
-    let az = rm * fm.fz_lbf;
-    let gcth = g * cth;
+    let ax = fm.fx_lbf * rm;
+    let ay = fm.fy_lbf * rm;
+    let az = fm.fz_lbf * rm;
+    let gcth = cth * g;
     let qsph = q * sph;
-    let udot = r * v - q * w - g * sth + ax;
+    let udot = r * v - q * w - sth * g + ax;
     let vdot = p * w - r * u + gcth * sph + ay;
     let wdot = q * u - p * v + gcth * cph + az;
-    let mut xd = [0.0; RIGID_BODY_STATES];
+    let mut xd = [L::splat(0.0); RIGID_BODY_STATES];
     let [vt_dot, alpha_dot, beta_dot] = wind_axis_rates(vt, cbta, [u, v, w], [udot, vdot, wdot]);
     xd[idx::VT] = vt_dot;
     xd[idx::ALPHA] = alpha_dot;
     xd[idx::BETA] = beta_dot;
-    let inv_cth = 1.0 / cth;
+    let inv_cth = L::splat(1.0) / cth;
 
     // Euler-angle kinematics (eq. 1.4-4).
     xd[idx::PHI] = p + (sth * inv_cth) * (qsph + r * cph);
@@ -158,12 +164,12 @@ pub fn flat_earth(x: &[f64], fm: &ForcesMoments, mp: &MassProperties) -> RigidBo
 
 /// Rates of VT, α and β from the body velocity `[u, v, w]` and its rate (book eq. 2.3-6
 /// differentiated, as in subroutine F); `cos_beta` = cos β.
-#[inline]
-pub fn wind_axis_rates(vt: f64, cos_beta: f64, uvw: [f64; 3], uvw_dot: [f64; 3]) -> [f64; 3] {
+#[inline(always)]
+pub fn wind_axis_rates<L: Lane>(vt: L, cos_beta: L, uvw: [L; 3], uvw_dot: [L; 3]) -> [L; 3] {
     let [u, v, w] = uvw;
     let [udot, vdot, wdot] = uvw_dot;
     // Each divisor once (divisions dominate this function's latency).
-    let inv_dum = 1.0 / (u * u + w * w);
+    let inv_dum = L::splat(1.0) / (u * u + w * w);
     let vt_dot = (u * udot + v * vdot + w * wdot) / vt;
     [
         vt_dot,
@@ -174,14 +180,18 @@ pub fn wind_axis_rates(vt: f64, cos_beta: f64, uvw: [f64; 3], uvw_dot: [f64; 3])
 
 /// Body angular acceleration `[ṗ, q̇, ṙ]` from the moment equations with the c1..c9
 /// constants (eq. 2.5-19) and the rotor momentum hx along body x.
-#[inline]
-pub fn angular_acceleration(pqr: [f64; 3], fm: &ForcesMoments, mp: &MassProperties) -> [f64; 3] {
+#[inline(always)]
+pub fn angular_acceleration<L: Lane>(
+    pqr: [L; 3],
+    fm: &ForcesMoments<L>,
+    mp: &MassProperties,
+) -> [L; 3] {
     let [p, q, r] = pqr;
     let c = &mp.inertia.c;
     let hx = mp.hx_slug_ft2_ps;
     [
-        (c[1] * p + c[0] * r + c[3] * hx) * q + c[2] * fm.l_ftlbf + c[3] * fm.n_ftlbf,
-        (c[4] * p - c[6] * hx) * r + c[5] * (r * r - p * p) + c[6] * fm.m_ftlbf,
-        (c[7] * p - c[1] * r + c[8] * hx) * q + c[3] * fm.l_ftlbf + c[8] * fm.n_ftlbf,
+        (p * c[1] + r * c[0] + c[3] * hx) * q + fm.l_ftlbf * c[2] + fm.n_ftlbf * c[3],
+        (p * c[4] - c[6] * hx) * r + (r * r - p * p) * c[5] + fm.m_ftlbf * c[6],
+        (p * c[7] - r * c[1] + c[8] * hx) * q + fm.l_ftlbf * c[3] + fm.n_ftlbf * c[8],
     ]
 }

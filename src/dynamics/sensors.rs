@@ -6,6 +6,7 @@
 //! (the *specific force*), so at **r** it reads
 //! `f(r) = F/m + ω̇ × r + ω × (ω × r)`, F the aerodynamic and propulsive force.
 
+use crate::math::lane::Lane;
 use crate::math::vec3::cross;
 
 /// Specific force sensed by an accelerometer at body position `r_ft` (from the c.g.; x
@@ -38,17 +39,17 @@ pub fn normal_load_factor_g(specific_force_fps2: [f64; 3], g_fps2: f64) -> f64 {
 /// Normal load factor (g) sensed at body position `r_ft`: the z row of
 /// [`accelerometer_fps2`] alone, with ω × (ω × r) = ω (ω·r) − r |ω|² — what a model
 /// evaluated millions of times per second needs of it.
-#[inline]
-pub fn normal_load_factor_at_g(
-    specific_force_z_fps2: f64,
-    omega_rps: [f64; 3],
-    omega_dot_rps2: [f64; 3],
+#[inline(always)]
+pub fn normal_load_factor_at_g<L: Lane>(
+    specific_force_z_fps2: L,
+    omega_rps: [L; 3],
+    omega_dot_rps2: [L; 3],
     r_ft: [f64; 3],
     g_fps2: f64,
-) -> f64 {
+) -> L {
     let [wx, wy, wz] = omega_rps;
     let tangential_z = omega_dot_rps2[0] * r_ft[1] - omega_dot_rps2[1] * r_ft[0];
     let w_dot_r = wx * r_ft[0] + wy * r_ft[1] + wz * r_ft[2];
-    let centripetal_z = wz * w_dot_r - r_ft[2] * (wx * wx + wy * wy + wz * wz);
+    let centripetal_z = wz * w_dot_r - (wx * wx + wy * wy + wz * wz) * r_ft[2];
     -(specific_force_z_fps2 + tangential_z + centripetal_z) / g_fps2
 }

@@ -6,28 +6,29 @@
 
 use crate::error::DataError;
 
-/// Air-relative motion of the airframe: what its aerodynamics and engine see.
+/// Air-relative motion of the airframe: what its aerodynamics and engine see (per lane for a
+/// block of lanes, [`crate::math::lane::Lane`]).
 #[derive(Debug, Clone, Copy, PartialEq)]
-pub struct AirRelative {
+pub struct AirRelative<L = f64> {
     /// Airspeed (velocity relative to the local air), ft/s.
-    pub vt_fps: f64,
+    pub vt_fps: L,
     /// Angle of attack of the air-relative velocity, rad.
-    pub alpha_rad: f64,
+    pub alpha_rad: L,
     /// Sideslip of the air-relative velocity, rad.
-    pub beta_rad: f64,
+    pub beta_rad: L,
     /// Body roll rate relative to the air, rad/s.
-    pub p_rps: f64,
+    pub p_rps: L,
     /// Body pitch rate relative to the air, rad/s.
-    pub q_rps: f64,
+    pub q_rps: L,
     /// Body yaw rate relative to the air, rad/s.
-    pub r_rps: f64,
+    pub r_rps: L,
     /// Altitude above sea level (geodetic height on the round Earth), ft.
-    pub alt_ft: f64,
+    pub alt_ft: L,
     /// Engine power state, % (the F-16's lag state; 0 for airframes without one).
-    pub power_pct: f64,
+    pub power_pct: L,
 }
 
-impl AirRelative {
+impl AirRelative<f64> {
     /// VT, α, β of a body-axis air-relative velocity `[u, v, w]`, ft/s (book eq. 2.3-6).
     #[inline]
     pub fn wind_axes(uvw_fps: [f64; 3]) -> (f64, f64, f64) {

@@ -3,6 +3,9 @@
 //! A linear-lapse troposphere, temperature frozen at 390 °R from 35 000 ft (the density keeps
 //! the tropospheric law above — the book's simplification, kept so published numbers match).
 
+use crate::math::elementary::powf;
+use crate::math::lane::Lane;
+
 /// Altitude at and above which the temperature is frozen, ft.
 pub const TROPOPAUSE_FT: f64 = 35_000.0;
 /// Temperature lapse factor per ft in `TFAC = 1 - 0.703e-5 h`.
@@ -24,37 +27,37 @@ const DENSITY_EXPONENT: f64 = 4.14;
 /// Highest altitude at which the formula gives a positive density (`TFAC > 0`), ft.
 pub const MAX_ALT_FT: f64 = 1.0 / LAPSE_PER_FT;
 
-/// Air data at one flight condition.
+/// Air data at one flight condition (or one per lane of a block).
 #[derive(Debug, Clone, Copy, PartialEq)]
-pub struct AirData {
+pub struct AirData<L = f64> {
     /// Mach number.
-    pub mach: f64,
+    pub mach: L,
     /// Dynamic pressure, lbf/ft².
-    pub qbar_psf: f64,
+    pub qbar_psf: L,
     /// Density, slug/ft³.
-    pub rho_slug_per_ft3: f64,
+    pub rho_slug_per_ft3: L,
     /// Static temperature, °R.
-    pub temperature_rankine: f64,
+    pub temperature_rankine: L,
 }
 
-/// The book's ADC: Mach and dynamic pressure from true airspeed and altitude.
+/// The book's ADC: Mach and dynamic pressure from true airspeed and altitude, for one
+/// condition or a block of lanes ([`Lane`]).
 ///
 /// `rho0_slug_per_ft3` is the sea-level density (0.002377 in the book). Valid for
 /// `alt_ft < MAX_ALT_FT`; the caller checks the domain.
-#[inline]
-pub fn air_data(vt_fps: f64, alt_ft: f64, rho0_slug_per_ft3: f64) -> AirData {
-    let tfac = 1.0 - LAPSE_PER_FT * alt_ft;
-    let t = if alt_ft >= TROPOPAUSE_FT {
-        T_TROPOPAUSE_RANKINE
-    } else {
-        T0_RANKINE * tfac
-    };
-    // TFAC^4.14 as exp(4.14 ln TFAC): the same function, ~10 % cheaper than powf here,
-    // and accurate to a few ulps for TFAC in (0, 1.1).
-    let rho = rho0_slug_per_ft3 * (DENSITY_EXPONENT * tfac.ln()).exp();
+#[inline(always)]
+pub fn air_data<L: Lane>(vt_fps: L, alt_ft: L, rho0_slug_per_ft3: f64) -> AirData<L> {
+    let tfac = L::splat(1.0) - alt_ft * LAPSE_PER_FT;
+    let t = L::select(
+        alt_ft.ge(L::splat(TROPOPAUSE_FT)),
+        L::splat(T_TROPOPAUSE_RANKINE),
+        tfac * T0_RANKINE,
+    );
+    // TFAC^4.14 as exp(4.14 ln TFAC), from the lane-exact elementary functions.
+    let rho = powf(tfac, DENSITY_EXPONENT) * rho0_slug_per_ft3;
     AirData {
-        mach: vt_fps / (GAMMA_R * t).sqrt(),
-        qbar_psf: 0.5 * rho * vt_fps * vt_fps,
+        mach: vt_fps / (t * GAMMA_R).sqrt(),
+        qbar_psf: rho * 0.5 * vt_fps * vt_fps,
         rho_slug_per_ft3: rho,
         temperature_rankine: t,
     }

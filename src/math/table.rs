@@ -8,6 +8,7 @@
 //! book's) take a division instead of a search.
 
 use crate::error::DataError;
+use crate::math::lane::Lane;
 
 /// One interpolation axis: strictly increasing breakpoints.
 #[derive(Debug, Clone, PartialEq)]
@@ -18,13 +19,13 @@ pub struct Axis {
 }
 
 /// Where an argument falls on an [`Axis`]: the segment `[i, i+1]` and the fraction `f`
-/// along it (`f < 0` or `f > 1` when extrapolating).
+/// along it (`f < 0` or `f > 1` when extrapolating); per lane for a block of lanes.
 #[derive(Debug, Clone, Copy, PartialEq)]
-pub struct Position {
+pub struct Position<L: Lane = f64> {
     /// Index of the segment's lower breakpoint, `0 ..= len-2`.
-    pub index: usize,
+    pub index: L::Index,
     /// Fraction along the segment.
-    pub frac: f64,
+    pub frac: L,
 }
 
 impl Axis {
@@ -83,27 +84,21 @@ impl Axis {
         self.breakpoints[1..=last].partition_point(|b| *b <= x)
     }
 
-    /// Locate `x`: segment index clamped to the end segments, fraction unclamped.
-    #[inline]
-    pub fn locate(&self, x: f64) -> Position {
+    /// Locate `x` (one value or a block of lanes): segment index clamped to the end
+    /// segments, fraction unclamped.
+    #[inline(always)]
+    pub fn locate<L: Lane>(&self, x: L) -> Position<L> {
         let bp = &self.breakpoints;
         let last = bp.len() - 2;
         let index = match self.uniform_inv_step {
-            None => self.search(x),
-            Some(inv_step) => {
-                // The multiplication may land one segment off within an ulp of a
-                // breakpoint; the fraction below then comes out as exactly 0 or 1 of the
-                // neighbouring segment, which gives the same value. For s > 0 truncation is
-                // floor; below the first breakpoint (and for NaN) the index clamps to 0.
-                let s = (x - bp[0]) * inv_step;
-                if s > 0.0 {
-                    (s as usize).min(last)
-                } else {
-                    0
-                }
-            }
+            None => x.index_with(|v| self.search(v)),
+            // The multiplication may land one segment off within an ulp of a breakpoint;
+            // the fraction below then comes out as exactly 0 or 1 of the neighbouring
+            // segment, which gives the same value ([`Lane::segment`] truncates and clamps).
+            Some(inv_step) => L::segment((x - bp[0]) * inv_step, last),
         };
-        let frac = (x - bp[index]) / (bp[index + 1] - bp[index]);
+        let (lo, hi) = (L::gather(bp, index), L::gather(bp, index + 1));
+        let frac = (x - lo) / (hi - lo);
         Position { index, frac }
     }
 }
@@ -203,29 +198,29 @@ impl Table {
     }
 
     /// Interpolate a 1-D table at a position located on an axis equal to its own.
-    #[inline]
-    pub fn at_1d(&self, c: Position) -> f64 {
-        lerp(self.values[c.index], self.values[c.index + 1], c.frac)
+    #[inline(always)]
+    pub fn at_1d<L: Lane>(&self, c: Position<L>) -> L {
+        let v = &self.values;
+        lerp(L::gather(v, c.index), L::gather(v, c.index + 1), c.frac)
     }
 
     /// Interpolate a 2-D table at positions located on axes equal to its own.
-    #[inline]
-    pub fn at_2d(&self, r: Position, c: Position) -> f64 {
+    #[inline(always)]
+    pub fn at_2d<L: Lane>(&self, r: Position<L>, c: Position<L>) -> L {
         let n = self.cols.len();
+        let v = &self.values;
         let lo = r.index * n + c.index;
-        // One bounds check for the four corners.
-        let cell = &self.values[lo..lo + n + 2];
-        let v0 = lerp(cell[0], cell[1], c.frac);
-        let v1 = lerp(cell[n], cell[n + 1], c.frac);
+        let v0 = lerp(L::gather(v, lo), L::gather(v, lo + 1), c.frac);
+        let v1 = lerp(L::gather(v, lo + n), L::gather(v, lo + n + 1), c.frac);
         lerp(v0, v1, r.frac)
     }
 }
 
 /// Linear interpolation `(1 − f) a + f b`, exact at both ends: the last breakpoint of an
 /// axis is reached with `f = 1`, where the form `a + f (b − a)` can miss `b` by an ulp.
-#[inline]
-fn lerp(a: f64, b: f64, f: f64) -> f64 {
-    (1.0 - f) * a + f * b
+#[inline(always)]
+fn lerp<L: Lane>(a: L, b: L, f: L) -> L {
+    (L::splat(1.0) - f) * a + f * b
 }
 
 fn check_finite(values: &[f64], ncols: Option<usize>) -> Result<(), String> {

@@ -3,6 +3,7 @@
 //! [`InertiaConstants`], Stevens & Lewis eq. 2.5-19, Table 2.5-1), and the outputs every set of
 //! equations of motion reports from them ([`LOADS_OUTPUT_INFO`]).
 
+use crate::math::lane::Lane;
 use crate::model::aircraft::{var, VarInfo};
 
 /// The nine constants of the moment equations (Stevens & Lewis eq. 2.5-19 / Table 2.5-1):
@@ -48,56 +49,56 @@ pub struct MassProperties {
     pub hx_slug_ft2_ps: f64,
 }
 
-/// Forces (excluding gravity) and moments about the c.g., body axes.
+/// Forces (excluding gravity) and moments about the c.g., body axes (per lane for a block).
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
-pub struct ForcesMoments {
+pub struct ForcesMoments<L = f64> {
     /// Body x force, lbf.
-    pub fx_lbf: f64,
+    pub fx_lbf: L,
     /// Body y force, lbf.
-    pub fy_lbf: f64,
+    pub fy_lbf: L,
     /// Body z force, lbf.
-    pub fz_lbf: f64,
+    pub fz_lbf: L,
     /// Rolling moment, ft·lbf.
-    pub l_ftlbf: f64,
+    pub l_ftlbf: L,
     /// Pitching moment, ft·lbf.
-    pub m_ftlbf: f64,
+    pub m_ftlbf: L,
     /// Yawing moment, ft·lbf.
-    pub n_ftlbf: f64,
+    pub n_ftlbf: L,
 }
 
 /// Forces and moments at one air-relative condition, plus the engine's state rate and the
-/// air data computed on the way.
+/// air data computed on the way (per lane for a block).
 #[derive(Debug, Clone, Copy, PartialEq)]
-pub struct Loads {
+pub struct Loads<L = f64> {
     /// Aerodynamic + propulsive forces (no gravity) and moments about the c.g., body axes.
-    pub fm: ForcesMoments,
+    pub fm: ForcesMoments<L>,
     /// Rate of the engine power state, %/s.
-    pub power_dot_pct_ps: f64,
+    pub power_dot_pct_ps: L,
     /// Mach number.
-    pub mach: f64,
+    pub mach: L,
     /// Dynamic pressure, lbf/ft².
-    pub qbar_psf: f64,
+    pub qbar_psf: L,
     /// Thrust, lbf.
-    pub thrust_lbf: f64,
+    pub thrust_lbf: L,
 }
 
-impl Loads {
+impl<L: Lane> Loads<L> {
     /// The specific force (force per unit mass, gravity excluded) in body axes, ft/s²: what
     /// an accelerometer at the c.g. senses.
-    #[inline]
-    pub fn specific_force_fps2(&self, mp: &MassProperties) -> [f64; 3] {
+    #[inline(always)]
+    pub fn specific_force_fps2(&self, mp: &MassProperties) -> [L; 3] {
         let rm = mp.inv_mass_per_slug;
         [
-            rm * self.fm.fx_lbf,
-            rm * self.fm.fy_lbf,
-            rm * self.fm.fz_lbf,
+            self.fm.fx_lbf * rm,
+            self.fm.fy_lbf * rm,
+            self.fm.fz_lbf * rm,
         ]
     }
 
     /// The six outputs of [`LOADS_OUTPUT_INFO`]: AN = −a_z/g and ALAT = a_y/g from the
     /// specific force `a_fps2`, then Mach, q̄, thrust, and the pilot-station load factor.
-    #[inline]
-    pub fn outputs(&self, a_fps2: [f64; 3], g_fps2: f64, an_pilot_g: f64) -> [f64; 6] {
+    #[inline(always)]
+    pub fn outputs(&self, a_fps2: [L; 3], g_fps2: f64, an_pilot_g: L) -> [L; 6] {
         [
             -a_fps2[2] / g_fps2,
             a_fps2[1] / g_fps2,

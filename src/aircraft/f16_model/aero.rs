@@ -2,6 +2,7 @@
 //! table functions CX, CY, CZ, CM, CL, CN, DLDA, DLDR, DNDA, DNDR, DAMP).
 
 use super::data::F16Data;
+use crate::math::lane::Lane;
 
 /// CY per degree of sideslip (function CY).
 const CY_BETA_PER_DEG: f64 = -0.02;
@@ -20,51 +21,52 @@ const PER_RDR_NORM_DEG: f64 = 1.0 / 30.0;
 /// Elevator normalization in CZ (EL/25), as a multiplier.
 const PER_EL_NORM_DEG: f64 = 1.0 / 25.0;
 
-/// Total non-dimensional force and moment coefficients, body axes.
+/// Total non-dimensional force and moment coefficients, body axes (per lane for a block).
 #[derive(Debug, Clone, Copy, PartialEq)]
-pub struct Coefficients {
+pub struct Coefficients<L = f64> {
     /// Axial force.
-    pub cx: f64,
+    pub cx: L,
     /// Side force.
-    pub cy: f64,
+    pub cy: L,
     /// Normal force.
-    pub cz: f64,
+    pub cz: L,
     /// Rolling moment.
-    pub cl: f64,
+    pub cl: L,
     /// Pitching moment (about the actual c.g.).
-    pub cm: f64,
+    pub cm: L,
     /// Yawing moment (about the actual c.g.).
-    pub cn: f64,
+    pub cn: L,
 }
 
 /// Inputs of the build-up; angles in degrees as the tables take them, rates in rad/s.
 #[derive(Debug, Clone, Copy, PartialEq)]
-pub struct AeroInput {
+pub struct AeroInput<L = f64> {
     /// True airspeed, ft/s.
-    pub vt_fps: f64,
+    pub vt_fps: L,
     /// Angle of attack, deg.
-    pub alpha_deg: f64,
+    pub alpha_deg: L,
     /// Sideslip, deg.
-    pub beta_deg: f64,
+    pub beta_deg: L,
     /// Roll rate, rad/s.
-    pub p_rps: f64,
+    pub p_rps: L,
     /// Pitch rate, rad/s.
-    pub q_rps: f64,
+    pub q_rps: L,
     /// Yaw rate, rad/s.
-    pub r_rps: f64,
+    pub r_rps: L,
     /// Elevator, deg.
-    pub elevator_deg: f64,
+    pub elevator_deg: L,
     /// Aileron, deg.
-    pub aileron_deg: f64,
+    pub aileron_deg: L,
     /// Rudder, deg.
-    pub rudder_deg: f64,
+    pub rudder_deg: L,
     /// c.g. position, fraction of c̄.
-    pub xcg: f64,
+    pub xcg: L,
 }
 
-/// The coefficient build-up of subroutine F, evaluated top to bottom as in the book.
-#[inline]
-pub fn coefficients(d: &F16Data, i: &AeroInput) -> Coefficients {
+/// The coefficient build-up of subroutine F, evaluated top to bottom as in the book, for one
+/// condition or a block of lanes.
+#[inline(always)]
+pub fn coefficients<L: Lane>(d: &F16Data, i: &AeroInput<L>) -> Coefficients<L> {
     let k = &d.constants;
     // Locate each shared axis once (the data loader guarantees the axes are shared).
     let a = d.cx.cols().locate(i.alpha_deg);
@@ -72,24 +74,24 @@ pub fn coefficients(d: &F16Data, i: &AeroInput) -> Coefficients {
     let abs_b = d.cl.rows().expect("validated 2-D").locate(i.beta_deg.abs());
     let b = d.dlda.rows().expect("validated 2-D").locate(i.beta_deg);
     // SIGN(1.0, BETA): +1 for beta >= 0.
-    let sign_b = if i.beta_deg >= 0.0 { 1.0 } else { -1.0 };
+    let sign_b = L::select(i.beta_deg.ge(L::splat(0.0)), L::splat(1.0), L::splat(-1.0));
 
     let dail = i.aileron_deg * PER_AIL_NORM_DEG;
     let drdr = i.rudder_deg * PER_RDR_NORM_DEG;
 
     let cxt = d.cx.at_2d(el, a);
-    let cyt = CY_BETA_PER_DEG * i.beta_deg + CY_AIL * dail + CY_RDR * drdr;
+    let cyt = i.beta_deg * CY_BETA_PER_DEG + dail * CY_AIL + drdr * CY_RDR;
     let cb = i.beta_deg / CZ_BETA_DEG_PER_RAD;
-    let czt = d.cz0.at_1d(a) * (1.0 - cb * cb) + CZ_EL * (i.elevator_deg * PER_EL_NORM_DEG);
+    let czt = d.cz0.at_1d(a) * (L::splat(1.0) - cb * cb) + i.elevator_deg * PER_EL_NORM_DEG * CZ_EL;
     let clt = sign_b * d.cl.at_2d(abs_b, a) + d.dlda.at_2d(b, a) * dail + d.dldr.at_2d(b, a) * drdr;
     let cmt = d.cm.at_2d(el, a);
     let cnt = sign_b * d.cn.at_2d(abs_b, a) + d.dnda.at_2d(b, a) * dail + d.dndr.at_2d(b, a) * drdr;
 
     // Damping (DAMP): D = [CXq, CYr, CYp, CZq, Clr, Clp, Cmq, Cnr, Cnp].
     let dmp = |n: usize| d.damping[n].at_1d(a);
-    let tvt = 0.5 / i.vt_fps;
-    let b2v = k.span_ft * tvt;
-    let cq = k.mean_chord_ft * i.q_rps * tvt;
+    let tvt = L::splat(0.5) / i.vt_fps;
+    let b2v = tvt * k.span_ft;
+    let cq = i.q_rps * k.mean_chord_ft * tvt;
     let (p, r) = (i.p_rps, i.r_rps);
 
     let cxt = cxt + cq * dmp(0);
@@ -97,7 +99,7 @@ pub fn coefficients(d: &F16Data, i: &AeroInput) -> Coefficients {
     let czt = czt + cq * dmp(3);
     let clt = clt + b2v * (dmp(4) * r + dmp(5) * p);
     // Moment transfer from the reference c.g. to the actual one.
-    let dx = k.xcg_ref - i.xcg;
+    let dx = L::splat(k.xcg_ref) - i.xcg;
     let cmt = cmt + cq * dmp(6) + czt * dx;
     let cnt = cnt + b2v * (dmp(7) * r + dmp(8) * p) - cyt * dx * k.chord_over_span;
 

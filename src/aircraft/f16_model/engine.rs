@@ -1,44 +1,47 @@
 //! The F-16's F100 engine model (Stevens & Lewis App. A: TGEAR, PDOT, RTAU, THRUST).
 
 use super::data::F16Data;
+use crate::math::lane::Lane;
 
 /// Throttle gearing: commanded power (%) from throttle position (0..1), function TGEAR.
-#[inline]
-pub fn commanded_power_pct(throttle: f64) -> f64 {
-    if throttle <= 0.77 {
-        64.94 * throttle
-    } else {
-        217.38 * throttle - 117.38
-    }
+#[inline(always)]
+pub fn commanded_power_pct<L: Lane>(throttle: L) -> L {
+    L::pick(
+        throttle.le(L::splat(0.77)),
+        || throttle * 64.94,
+        || throttle * 217.38 - 117.38,
+    )
 }
 
 /// Reciprocal time constant of the power lag, 1/s, function RTAU.
-#[inline]
-fn rtau(dp: f64) -> f64 {
-    if dp <= 25.0 {
-        1.0
-    } else if dp >= 50.0 {
-        0.1
-    } else {
-        1.9 - 0.036 * dp
-    }
+#[inline(always)]
+fn rtau<L: Lane>(dp: L) -> L {
+    L::select(
+        dp.le(L::splat(25.0)),
+        L::splat(1.0),
+        L::select(
+            dp.ge(L::splat(50.0)),
+            L::splat(0.1),
+            L::splat(1.9) - dp * 0.036,
+        ),
+    )
 }
 
 /// Rate of change of engine power (%/s), function PDOT: a first-order lag whose time constant
 /// depends on the power change, with the afterburner boundary at 50 %.
-#[inline]
-pub fn power_rate_pct_ps(power_pct: f64, commanded_pct: f64) -> f64 {
-    let (target, rate) = if commanded_pct >= 50.0 {
-        if power_pct >= 50.0 {
-            (commanded_pct, 5.0)
-        } else {
-            (60.0, rtau(60.0 - power_pct))
-        }
-    } else if power_pct >= 50.0 {
-        (40.0, 5.0)
-    } else {
-        (commanded_pct, rtau(commanded_pct - power_pct))
-    };
+#[inline(always)]
+pub fn power_rate_pct_ps<L: Lane>(power_pct: L, commanded_pct: L) -> L {
+    let (fifty, five) = (L::splat(50.0), L::splat(5.0));
+    let cmd_ab = commanded_pct.ge(fifty);
+    let pow_ab = power_pct.ge(fifty);
+    // Commanded into / out of afterburner: the lag aims at 60 % / 40 % first.
+    let target = L::select(
+        cmd_ab,
+        L::select(pow_ab, commanded_pct, L::splat(60.0)),
+        L::select(pow_ab, L::splat(40.0), commanded_pct),
+    );
+    // In afterburner the lag is 5 /s either way; below it RTAU of the error.
+    let rate = L::pick(pow_ab, || five, || rtau(target - power_pct));
     rate * (target - power_pct)
 }
 
@@ -48,18 +51,22 @@ pub fn power_rate_pct_ps(power_pct: f64, commanded_pct: f64) -> f64 {
 /// Linear extrapolation beyond the tables (the book's rule above 50 000 ft and Mach 1; below
 /// 0 ft the book's first segment is extended too; the caller rejects altitudes at or below
 /// −10 000 ft, where the book's index would leave its array).
-#[inline]
-pub fn thrust_lbf(data: &F16Data, power_pct: f64, alt_ft: f64, mach: f64) -> f64 {
+#[inline(always)]
+pub fn thrust_lbf<L: Lane>(data: &F16Data, power_pct: L, alt_ft: L, mach: L) -> L {
     let m = data.thrust_idle.rows().expect("validated 2-D").locate(mach);
     let h = data.thrust_idle.cols().locate(alt_ft);
     let tmil = data.thrust_mil.at_2d(m, h);
-    if power_pct < 50.0 {
-        let tidl = data.thrust_idle.at_2d(m, h);
-        tidl + (tmil - tidl) * power_pct * 0.02
-    } else {
-        let tmax = data.thrust_max.at_2d(m, h);
-        tmil + (tmax - tmil) * (power_pct - 50.0) * 0.02
-    }
+    L::pick(
+        power_pct.lt(L::splat(50.0)),
+        || {
+            let tidl = data.thrust_idle.at_2d(m, h);
+            tidl + (tmil - tidl) * power_pct * 0.02
+        },
+        || {
+            let tmax = data.thrust_max.at_2d(m, h);
+            tmil + (tmax - tmil) * (power_pct - 50.0) * 0.02
+        },
+    )
 }
 
 #[cfg(test)]

@@ -8,16 +8,16 @@ pub mod actuators;
 pub mod aero;
 pub mod data;
 pub mod engine;
+pub mod kernel;
 mod trim;
 
 use std::sync::Arc;
 
 use crate::dynamics::rigid_body::{
-    self, flat_earth, idx, RIGID_BODY_STATES, STATE_INFO as RIGID_BODY_STATE_INFO,
+    self, idx, RIGID_BODY_STATES, STATE_INFO as RIGID_BODY_STATE_INFO,
 };
-use crate::dynamics::sensors::normal_load_factor_at_g;
 use crate::earth::air::{body_velocity_fps, AirRelative, Gust};
-use crate::earth::atmosphere::{air_data, MAX_ALT_FT};
+use crate::earth::atmosphere::MAX_ALT_FT;
 use crate::error::{DataError, ModelError};
 use crate::model::actuator::Actuator;
 use crate::model::aircraft::{
@@ -25,7 +25,7 @@ use crate::model::aircraft::{
 };
 use crate::model::airframe::Airframe;
 use crate::model::loads::Loads;
-use crate::model::loads::{ForcesMoments, InertiaConstants, MassProperties, LOADS_OUTPUT_INFO};
+use crate::model::loads::{InertiaConstants, MassProperties, LOADS_OUTPUT_INFO};
 use crate::model::partition::Partition;
 use crate::model::pose::PoseSource;
 pub use data::{DataVariant, F16Data};
@@ -364,26 +364,8 @@ impl Aircraft for F16 {
         if self.gusty {
             check_open_domain("vt_fps", air.vt_fps, 0.0, f64::INFINITY)?;
         }
-        let loads = self.loads_in_domain(&air, u);
-        let rb = flat_earth(x, &loads.fm, &self.mass);
-
-        let mut xd = [0.0; 13];
-        xd[..12].copy_from_slice(&rb.xdot);
-        xd[POWER] = loads.power_dot_pct_ps;
-        // Ground track = air-relative velocity + the air mass's (altitude is positive up).
-        let [wn, we, wd] = self.wind_ned_fps;
-        xd[idx::NORTH] += wn;
-        xd[idx::EAST] += we;
-        xd[idx::ALT] -= wd;
-        let g = self.mass.g_fps2;
-        let an_pilot = normal_load_factor_at_g(
-            rb.az_fps2,
-            [x[idx::P], x[idx::Q], x[idx::R]],
-            [xd[idx::P], xd[idx::Q], xd[idx::R]],
-            self.pilot_station_ft,
-            g,
-        );
-        let outputs = loads.outputs([0.0, rb.ay_fps2, rb.az_fps2], g, an_pilot);
+        let loads = self.loads_lanes(&air, u, self.xcg);
+        let (xd, outputs) = self.rates_lanes(x, &loads, self.wind_ned_fps);
         Ok(Derivatives {
             state_dot: xd,
             outputs,
@@ -432,53 +414,7 @@ impl Airframe for F16 {
     fn loads(&self, a: &AirRelative, u: &F16Controls) -> Result<Loads, ModelError> {
         check_open_domain("vt_fps", a.vt_fps, 0.0, f64::INFINITY)?;
         check_open_domain("alt_ft", a.alt_ft, MIN_ALT_FT, MAX_ALT_FT)?;
-        Ok(self.loads_in_domain(a, u))
-    }
-}
-
-impl F16 {
-    /// [`Airframe::loads`] once VT > 0 and the altitude are known to be in the domain.
-    #[inline(always)]
-    fn loads_in_domain(&self, a: &AirRelative, u: &F16Controls) -> Loads {
-        let d = &*self.data;
-        let k = &d.constants;
-        let air = air_data(a.vt_fps, a.alt_ft, k.rho0_slug_per_ft3);
-        let cpow = engine::commanded_power_pct(u[ctrl::THROTTLE]);
-        let power_dot = engine::power_rate_pct_ps(a.power_pct, cpow);
-        let thrust = engine::thrust_lbf(d, a.power_pct, a.alt_ft, air.mach);
-
-        let c = aero::coefficients(
-            d,
-            &aero::AeroInput {
-                vt_fps: a.vt_fps,
-                alpha_deg: a.alpha_rad * RTOD,
-                beta_deg: a.beta_rad * RTOD,
-                p_rps: a.p_rps,
-                q_rps: a.q_rps,
-                r_rps: a.r_rps,
-                elevator_deg: u[ctrl::ELEVATOR],
-                aileron_deg: u[ctrl::AILERON],
-                rudder_deg: u[ctrl::RUDDER],
-                xcg: self.xcg,
-            },
-        );
-
-        let qs = air.qbar_psf * k.wing_area_ft2;
-        let qsb = qs * k.span_ft;
-        Loads {
-            fm: ForcesMoments {
-                fx_lbf: qs * c.cx + thrust,
-                fy_lbf: qs * c.cy,
-                fz_lbf: qs * c.cz,
-                l_ftlbf: qsb * c.cl,
-                m_ftlbf: qs * k.mean_chord_ft * c.cm,
-                n_ftlbf: qsb * c.cn,
-            },
-            power_dot_pct_ps: power_dot,
-            mach: air.mach,
-            qbar_psf: air.qbar_psf,
-            thrust_lbf: thrust,
-        }
+        Ok(self.loads_lanes(a, u, self.xcg))
     }
 }
 
