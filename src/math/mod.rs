@@ -1,6 +1,7 @@
 //! Layer 1, mathematics: fixed-size vectors, 3-vectors and matrices, attitude quaternions,
 //! lookup tables and the nonlinear solvers. Imports nothing of acsim but [`crate::error`].
 
+pub mod cpu;
 pub mod elementary;
 pub mod lane;
 pub mod quaternion;

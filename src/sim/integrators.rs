@@ -6,6 +6,7 @@
 
 use std::str::FromStr;
 
+use crate::math::lane::Lane;
 use crate::math::vector::StateVector;
 use crate::names::{self, Named, UnknownName};
 
@@ -182,10 +183,34 @@ pub fn rk4_step_at<V: StateVector, E>(mut f: impl Rhs<V, E>, x: &V, h: f64) -> R
     let mut out = *x;
     let h6 = h / 6.0;
     for (i, o) in out.as_mut_slice().iter_mut().enumerate() {
-        let s = k1.as_slice()[i] + 2.0 * (k2.as_slice()[i] + k3.as_slice()[i]) + k4.as_slice()[i];
-        *o += h6 * s;
+        *o = rk4_combine(*o, [k1, k2, k3, k4].map(|k| k.as_slice()[i]), h6);
     }
     Ok(out)
+}
+
+/// RK4's update of one state element, `x + h/6 (k1 + 2 (k2 + k3) + k4)` (`h6` = h/6): the
+/// arithmetic [`rk4_step_at`] and [`rk4_lanes`] share.
+#[inline(always)]
+pub fn rk4_combine<L: Lane>(x: L, k: [L; 4], h6: f64) -> L {
+    x + (k[0] + (k[1] + k[2]) * 2.0 + k[3]) * h6
+}
+
+/// One RK4 step of `N` states over lanes ([`Lane`]): the arithmetic of [`rk4_step_at`], with
+/// the stage given to `f` as 0 (start), 1 (midpoint, twice) or 2 (end) instead of its time.
+#[inline(always)]
+pub fn rk4_lanes<L: Lane, const N: usize>(
+    mut f: impl FnMut(usize, &[L; N]) -> [L; N],
+    x: &[L; N],
+    h: f64,
+) -> [L; N] {
+    // `x + c k`, element-wise, as StateVector::add_scaled computes it.
+    let stage = |k: &[L; N], c: f64| -> [L; N] { core::array::from_fn(|i| x[i] + k[i] * c) };
+    let k1 = f(0, x);
+    let k2 = f(1, &stage(&k1, 0.5 * h));
+    let k3 = f(1, &stage(&k2, 0.5 * h));
+    let k4 = f(2, &stage(&k3, h));
+    let h6 = h / 6.0;
+    core::array::from_fn(|i| rk4_combine(x[i], [k1[i], k2[i], k3[i], k4[i]], h6))
 }
 
 // Dormand–Prince 5(4) tableau (Hairer, Nørsett & Wanner, Table 5.2): row `Ai` holds

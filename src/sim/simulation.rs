@@ -349,7 +349,7 @@ impl<A: Aircraft> Simulation<A> {
 
     /// The surfaces `tau_s` into a step from `start` under the held commands.
     #[inline]
-    fn surfaces_after(&self, start: &A::Controls, tau_s: f64) -> A::Controls {
+    pub(crate) fn surfaces_after(&self, start: &A::Controls, tau_s: f64) -> A::Controls {
         let mut out = self.controls;
         // The F-16's servos share one τ: one exponential serves every channel that is not
         // rate-limited.
@@ -548,8 +548,8 @@ impl<A: Aircraft> Simulation<A> {
         Ok(())
     }
 
-    /// Advance by `dt_s` (> 0) with internal sub-steps. On error the simulation is unchanged.
-    pub fn step(&mut self, dt_s: f64) -> Result<StepStatus, SimError> {
+    /// `dt_s` is a valid step and the flight has not ended.
+    pub(crate) fn check_can_step(&self, dt_s: f64) -> Result<(), SimError> {
         if !(dt_s.is_finite() && dt_s > 0.0) {
             return Err(SimError::InvalidStep {
                 name: "dt_s",
@@ -562,6 +562,21 @@ impl<A: Aircraft> Simulation<A> {
                 reason: end.to_string(),
             });
         }
+        Ok(())
+    }
+
+    /// The fixed-step methods' sub-steps of a step `dt_s`: their number and length, s.
+    pub(crate) fn sub_steps(&self, dt_s: f64) -> (u64, f64) {
+        // Tolerate a few ulps of jitter in dt (FMI masters produce it).
+        let n = ((dt_s / self.config.max_step_s) * (1.0 - 1e-9))
+            .ceil()
+            .max(1.0) as u64;
+        (n, dt_s / n as f64)
+    }
+
+    /// Advance by `dt_s` (> 0) with internal sub-steps. On error the simulation is unchanged.
+    pub fn step(&mut self, dt_s: f64) -> Result<StepStatus, SimError> {
+        self.check_can_step(dt_s)?;
         let t_s = self.time_s();
         // Turbulence: advance the generator over this step and hold its gust (committed with
         // the step, so a failed step leaves the generator as it was).
@@ -617,11 +632,7 @@ impl<A: Aircraft> Simulation<A> {
                 x
             }
             method => {
-                // Tolerate a few ulps of jitter in dt (FMI masters produce it).
-                let n = ((dt_s / self.config.max_step_s) * (1.0 - 1e-9))
-                    .ceil()
-                    .max(1.0) as u64;
-                let h = dt_s / n as f64;
+                let (n, h) = self.sub_steps(dt_s);
                 let mut x = self.state;
                 for k in 0..n {
                     let t_sub = k as f64 * h;
@@ -657,16 +668,31 @@ impl<A: Aircraft> Simulation<A> {
             self.aircraft = a;
             self.turbulence = Some(t);
         }
-        self.state = new_state;
-        if !direct {
-            // The last stage usually sat at the step's end already.
-            self.surfaces = if last.0 == dt_s {
+        // The last stage usually sat at the step's end already.
+        let end_surfaces = (!direct).then(|| {
+            if last.0 == dt_s {
                 last.1
             } else {
                 self.surfaces_after(&start, dt_s)
-            };
-        }
+            }
+        });
         self.rk45_h_s = rk45_h;
+        Ok(self.finish_step(t_s, dt_s, new_state, end_surfaces))
+    }
+
+    /// Commit a step from `t_s` by `dt_s` that reached `new_state` (finite) with the
+    /// surfaces at its end (`None`: no actuators): the time, the envelope, ground contact.
+    pub(crate) fn finish_step(
+        &mut self,
+        t_s: f64,
+        dt_s: f64,
+        new_state: A::State,
+        end_surfaces: Option<A::Controls>,
+    ) -> StepStatus {
+        self.state = new_state;
+        if let Some(s) = end_surfaces {
+            self.surfaces = s;
+        }
         if dt_s == self.last_dt_s {
             self.base_steps += 1;
         } else {
@@ -684,11 +710,11 @@ impl<A: Aircraft> Simulation<A> {
             self.events.push(ev.clone());
             self.end = Some(ev);
         }
-        Ok(if self.end.is_some() {
+        if self.end.is_some() {
             StepStatus::Ended
         } else {
             StepStatus::Running
-        })
+        }
     }
 
     /// Fly for `duration_s` in steps of `dt_s`, asking `controls_at(t_s, &sim)` for the
