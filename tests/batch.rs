@@ -178,43 +178,55 @@ fn every_level_flies_each_aircraft_exactly_as_its_own_step() {
 }
 
 #[test]
-fn the_lane_derivative_is_the_scalar_derivative_in_every_lane() {
-    use acsim::f16_model::kernel::LaneParams;
-    use acsim::math::lane::{Lane, Lanes};
+fn the_batch_derivative_is_the_scalar_derivative_at_every_level() {
+    use acsim::sim::batch::{derivatives_all, BatchError};
     let mut rng = Rng(99);
-    let ac = F16::new();
-    for _ in 0..2000 {
-        let xs: Vec<[f64; 13]> = (0..8)
-            .map(|_| {
-                let mut x = [0.0; 13];
-                let lo = [
-                    100.0, -0.3, -0.3, -3.0, -1.4, -9.0, -2.0, -2.0, -2.0, -1e5, -1e5, -5000.0, 0.0,
-                ];
-                let hi = [
-                    1500.0, 0.9, 0.3, 3.0, 1.4, 9.0, 2.0, 2.0, 2.0, 1e5, 1e5, 70000.0, 100.0,
-                ];
-                for k in 0..13 {
-                    x[k] = rng.between(lo[k], hi[k]);
-                }
-                x
-            })
-            .collect();
-        let us: Vec<[f64; 4]> = (0..8).map(|_| controls(&mut rng)).collect();
-        let lx: [Lanes<8>; 13] = core::array::from_fn(|k| Lanes::from_fn(|l| xs[l][k]));
-        let lu: [Lanes<8>; 4] = core::array::from_fn(|k| Lanes::from_fn(|l| us[l][k]));
-        let p = LaneParams {
-            xcg: Lanes::splat(ac.xcg()),
-            wind_ned_fps: [Lanes::splat(0.0); 3],
-        };
-        let (xd, y, ok) = ac.derivatives_lanes(&lx, &lu, &p);
-        for l in 0..8 {
-            let d = ac.derivatives(&xs[l], &us[l]).unwrap();
-            assert!(ok.0[l]);
-            assert_eq!(
-                bits(&d.state_dot),
-                bits(&core::array::from_fn(|k| xd[k].0[l]))
-            );
-            assert_eq!(bits(&d.outputs), bits(&core::array::from_fn(|k| y[k].0[l])));
+    let ac = F16::new().with_xcg(0.3).unwrap();
+    let lo = [
+        100.0, -0.3, -0.3, -3.0, -1.4, -9.0, -2.0, -2.0, -2.0, -1e5, -1e5, -5000.0, 0.0,
+    ];
+    let hi = [
+        1500.0, 0.9, 0.3, 3.0, 1.4, 9.0, 2.0, 2.0, 2.0, 1e5, 1e5, 70000.0, 100.0,
+    ];
+    let n = 4099;
+    let xs: Vec<[f64; 13]> = (0..n)
+        .map(|_| core::array::from_fn(|k| rng.between(lo[k], hi[k])))
+        .collect();
+    let us: Vec<[f64; 4]> = (0..n).map(|_| controls(&mut rng)).collect();
+    for level in SimdLevel::ALL {
+        if !level.is_supported() {
+            eprintln!("SKIPPED: this CPU lacks {level}; its lanes were not compared");
+            continue;
         }
+        let mut out = vec![([0.0; 13], [0.0; 6]); n];
+        derivatives_all(&ac, &xs, &us, level, &mut out).unwrap();
+        for i in 0..n {
+            let d = ac.derivatives(&xs[i], &us[i]).unwrap();
+            assert_eq!(bits(&out[i].0), bits(&d.state_dot), "{level} row {i}");
+            assert_eq!(bits(&out[i].1), bits(&d.outputs), "{level} row {i}");
+        }
+        // A row outside the domain is the scalar's error, with its row.
+        let mut bad = xs.clone();
+        bad[1234][4] = 2.0; // θ beyond 90°
+        let e = derivatives_all(&ac, &bad, &us, level, &mut out).unwrap_err();
+        let want = ac.derivatives(&bad[1234], &us[1234]).unwrap_err();
+        assert_eq!(
+            e,
+            BatchError::Model {
+                row: 1234,
+                source: want
+            }
+        );
+        let e = derivatives_all(&ac, &xs, &us[1..], level, &mut out).unwrap_err();
+        assert!(
+            matches!(
+                e,
+                BatchError::Length {
+                    what: "controls",
+                    ..
+                }
+            ),
+            "{e}"
+        );
     }
 }

@@ -3,6 +3,10 @@
 //! ([`crate::episode`]) exactly as the single env does, so a batch equals single envs bit
 //! for bit.
 
+use acsim::math::cpu::SimdLevel;
+use acsim::sim::batch::{step_all, BLOCK};
+use acsim::{SimError, Simulation, StepStatus, F16};
+
 use crate::config::{Overrides, TaskError, N_ACTIONS, N_RANDOM};
 use crate::episode::{Episode, Task};
 
@@ -30,6 +34,8 @@ pub struct Batch {
     prev_done: Vec<bool>,
     max_steps: Option<u64>,
     pool: rayon::ThreadPool,
+    /// The vector level of the flights' lanes ([`SimdLevel::active`] unless set).
+    simd: SimdLevel,
 }
 
 impl Batch {
@@ -72,6 +78,7 @@ impl Batch {
             prev_done: vec![false; n],
             max_steps,
             pool,
+            simd: SimdLevel::active(),
         })
     }
 
@@ -100,6 +107,19 @@ impl Batch {
     /// The episodes.
     pub fn episodes(&self) -> &[Episode] {
         &self.episodes
+    }
+    /// The vector level the flights are stepped at.
+    pub fn simd(&self) -> SimdLevel {
+        self.simd
+    }
+    /// Step the flights at `level` instead (capped at what the CPU supports; every level
+    /// gives the same results).
+    pub fn set_simd(&mut self, level: SimdLevel) {
+        self.simd = if level.is_supported() {
+            level
+        } else {
+            SimdLevel::detected()
+        };
     }
     /// Envs that ended at the last step (they reset at the next).
     pub fn prev_done(&self) -> &[bool] {
@@ -235,13 +255,8 @@ impl Batch {
             }
         }
         let (d, il) = (self.task.kind().obs_len(), self.task.kind().info_len());
-        let threads = self.pool.current_num_threads();
-        // A few chunks per thread balance episodes that end early; one chunk when small.
-        let rows = if n < 32 || threads == 1 {
-            n
-        } else {
-            n.div_ceil(threads * 4)
-        };
+        let rows = chunk_rows(n, self.pool.current_num_threads());
+        let simd = self.simd;
         let task = &self.task;
         let max_steps = self.max_steps;
         let chunks = self
@@ -271,16 +286,31 @@ impl Batch {
                 },
             );
         if rows >= n {
-            chunks.for_each(|c| c.run(task, max_steps, pre_reset));
+            chunks.for_each(|c| c.run(task, max_steps, pre_reset, simd));
         } else {
             self.pool.scope(|s| {
                 for c in chunks {
-                    s.spawn(move |_| c.run(task, max_steps, pre_reset));
+                    s.spawn(move |_| c.run(task, max_steps, pre_reset, simd));
                 }
             });
         }
         Ok(())
     }
+}
+
+/// Fewest envs per thread worth a thread: below it the hand-off to the pool costs more than
+/// the thread saves (measured with `env/bench.py`, see the README).
+pub const MIN_ROWS_PER_THREAD: usize = 64;
+
+/// Rows per chunk of a step of `n` envs on `threads` threads: one chunk (the caller's thread)
+/// while a second thread does not pay, else two chunks per thread (to balance envs that end
+/// early), each a whole number of lane blocks.
+fn chunk_rows(n: usize, threads: usize) -> usize {
+    if threads <= 1 || n < 2 * MIN_ROWS_PER_THREAD {
+        return n;
+    }
+    let chunks = (threads * 2).min(n / MIN_ROWS_PER_THREAD);
+    n.div_ceil(chunks).div_ceil(BLOCK) * BLOCK
 }
 
 /// One thread's share of a batch step.
@@ -294,10 +324,14 @@ struct Rows<'a> {
 
 impl Rows<'_> {
     /// Step the rows; rows that ended at the last step are reset here, or were reset
-    /// already (`pre_reset`, see [`Batch::step`]).
-    fn run(self, task: &Task, max_steps: Option<u64>, pre_reset: bool) {
+    /// already (`pre_reset`, see [`Batch::step`]). The flights of the rows that step fly
+    /// together through the core's batch ([`step_all`]: blocks of lanes at `simd`).
+    fn run(self, task: &Task, max_steps: Option<u64>, pre_reset: bool, simd: SimdLevel) {
         let (d, il) = (task.kind().obs_len(), task.kind().info_len());
         let o = self.out;
+        let act = |j: usize| &self.act[j * N_ACTIONS..(j + 1) * N_ACTIONS];
+        let mut stepping = Vec::with_capacity(self.eps.len());
+        let mut steps_now = vec![false; self.eps.len()];
         for (j, ep) in self.eps.iter_mut().enumerate() {
             if self.done[j] {
                 if !pre_reset {
@@ -310,11 +344,31 @@ impl Rows<'_> {
                     );
                     debug_assert!(res.is_ok(), "autoreset failed: {res:?}");
                 }
+            } else if task.begin_step(ep, act(j)) {
+                stepping.push(j);
+                steps_now[j] = true;
+            }
+        }
+        let mut flown: Vec<Option<Result<StepStatus, SimError>>> = vec![None; self.eps.len()];
+        {
+            let mut sims: Vec<&mut Simulation<F16>> = self
+                .eps
+                .iter_mut()
+                .enumerate()
+                .filter(|(j, _)| steps_now[*j])
+                .map(|(_, ep)| ep.sim_mut())
+                .collect();
+            step_all(&mut sims, task.dt_s(), simd, |k, r| {
+                flown[stepping[k]] = Some(r);
+            });
+        }
+        for (j, ep) in self.eps.iter_mut().enumerate() {
+            if self.done[j] {
                 o.reward[j] = 0.0;
                 o.terminated[j] = false;
                 o.truncated[j] = false;
             } else {
-                let r = task.step(ep, &self.act[j * N_ACTIONS..(j + 1) * N_ACTIONS]);
+                let r = task.end_step(ep, act(j), flown[j].take());
                 o.reward[j] = r.reward;
                 o.terminated[j] = r.terminated;
                 o.truncated[j] = max_steps.is_some_and(|m| ep.steps() >= m);

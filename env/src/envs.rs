@@ -3,6 +3,7 @@
 //! Rust task code; Python supplies the random numbers and the output arrays.
 
 use acsim::f16_model::{CONTROL_INFO, STATE_INFO};
+use acsim::math::cpu::SimdLevel;
 use acsim::VarInfo;
 use numpy::{
     PyArray1, PyArray2, PyArrayMethods, PyReadonlyArray1, PyReadonlyArray2, PyReadwriteArray1,
@@ -451,7 +452,8 @@ impl PyTaskBatch {
     #[pyo3(signature = (task, rand, *, max_episode_steps = None, num_threads = 1,
         agent_hz = DEFAULT_AGENT_HZ, sim_hz = DEFAULT_SIM_HZ, xcg = DEFAULT_XCG,
         trim_vt_fps = DEFAULT_TRIM_VT_FPS, trim_alt_ft = DEFAULT_TRIM_ALT_FT,
-        reset_noise_scale = DEFAULT_RESET_NOISE_SCALE, actuators = DEFAULT_ACTUATORS))]
+        reset_noise_scale = DEFAULT_RESET_NOISE_SCALE, actuators = DEFAULT_ACTUATORS,
+        simd = None))]
     #[allow(clippy::too_many_arguments)]
     fn new(
         py: Python<'_>,
@@ -466,6 +468,7 @@ impl PyTaskBatch {
         trim_alt_ft: f64,
         reset_noise_scale: f64,
         actuators: bool,
+        simd: Option<&str>,
     ) -> Result<Self> {
         let kind = kind_of(task)?;
         let c = config(
@@ -477,14 +480,27 @@ impl PyTaskBatch {
             reset_noise_scale,
             actuators,
         );
+        let level = simd
+            .map(|s| s.parse::<SimdLevel>().map_err(|e| value(e.to_string())))
+            .transpose()?;
         let n = rand.shape()[0];
         shape2("rand", rand.shape(), n, N_RANDOM)?;
         let r = rand.as_slice()?;
-        let batch = py.detach(|| -> Result<Batch> {
+        let mut batch = py.detach(|| -> Result<Batch> {
             let task = Task::new(kind, c)?;
             Ok(Batch::new(task, n, r, max_episode_steps, num_threads)?)
         })?;
+        if let Some(level) = level {
+            batch.set_simd(level);
+        }
         Ok(PyTaskBatch { batch })
+    }
+
+    /// The vector level the aircraft are stepped at (`"baseline"`, `"avx2"`, `"avx512"`;
+    /// a level the CPU lacks falls back to the best it has).
+    #[getter]
+    fn simd(&self) -> &'static str {
+        self.batch.simd().name()
     }
 
     /// Reset the envs where `mask` is true (all when None) from their rows of `rand` and

@@ -65,6 +65,10 @@ impl Episode {
     pub fn sim(&self) -> &Simulation<F16> {
         &self.sim
     }
+    /// The simulation, to step it between [`Task::begin_step`] and [`Task::end_step`].
+    pub(crate) fn sim_mut(&mut self) -> &mut Simulation<F16> {
+        &mut self.sim
+    }
 
     /// Evaluate the model once at the current state: the outputs of the info row and the
     /// climb rate of the observation.
@@ -419,18 +423,31 @@ impl Task {
     /// One agent step with a validated action (see [`Task::check_action`]); never fails: a
     /// model error ends the episode ([`Reason::Domain`]) with the last valid state.
     pub fn step(&self, ep: &mut Episode, action: &[f32]) -> StepOutcome {
-        let u = self.controls_for(action);
-        let mut reason = Reason::Running;
+        let flown = self.begin_step(ep, action).then(|| ep.sim.step(self.dt_s));
+        self.end_step(ep, action, flown)
+    }
+
+    /// The first half of [`Task::step`]: set the action's controls; false if they were
+    /// refused (the flight is then not stepped). The batch steps the flights of many
+    /// episodes between the halves ([`acsim::sim::batch::step_all`]).
+    pub fn begin_step(&self, ep: &mut Episode, action: &[f32]) -> bool {
         // Controls are finite and within the envelope by construction.
-        if ep.sim.set_controls(u).is_err() {
-            reason = Reason::Domain;
-        } else {
-            match ep.sim.step(self.dt_s) {
-                Ok(StepStatus::Running) => {}
-                Ok(StepStatus::Ended) | Err(SimError::Ended { .. }) => reason = Reason::Crash,
-                Err(_) => reason = Reason::Domain,
-            }
-        }
+        ep.sim.set_controls(self.controls_for(action)).is_ok()
+    }
+
+    /// The second half of [`Task::step`], given the flight step's result (`None`: the
+    /// controls were refused): termination, reward, the next observation's inputs.
+    pub fn end_step(
+        &self,
+        ep: &mut Episode,
+        action: &[f32],
+        flown: Option<Result<StepStatus, SimError>>,
+    ) -> StepOutcome {
+        let mut reason = match flown {
+            Some(Ok(StepStatus::Running)) => Reason::Running,
+            Some(Ok(StepStatus::Ended) | Err(SimError::Ended { .. })) => Reason::Crash,
+            Some(Err(_)) | None => Reason::Domain,
+        };
         ep.steps += 1;
         let x = *ep.sim.state();
         if reason == Reason::Running {

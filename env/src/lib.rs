@@ -41,6 +41,7 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(envs::task_layout, m)?)?;
     m.add_function(wrap_pyfunction!(envs::task_rewards, m)?)?;
     m.add_function(wrap_pyfunction!(model::gravity, m)?)?;
+    m.add_function(wrap_pyfunction!(model::cpu_features, m)?)?;
     m.add("STATE_NAMES", names(&STATE_INFO))?;
     m.add("CONTROL_NAMES", names(&CONTROL_INFO))?;
     m.add("OUTPUT_NAMES", names(&OUTPUT_INFO))?;

@@ -315,6 +315,25 @@ pub fn gravity<'py>(py: Python<'py>, lat_deg: f64, alt_ft: f64) -> Result<Bound<
     Ok(d)
 }
 
+/// What the CPU offers the batch's lane kernel and what it uses: `detected` and `active`
+/// (`"baseline"`, `"avx2"` or `"avx512"`; `ACSIM_SIMD` caps the active level), `lanes` (f64
+/// per vector at the active level) and `flags` (each instruction-set extension looked for).
+#[pyfunction]
+pub fn cpu_features<'py>(py: Python<'py>) -> Result<Bound<'py, PyDict>> {
+    let f = acsim::math::cpu::cpu_features();
+    let err = |e: PyErr| value(e.to_string());
+    let d = PyDict::new(py);
+    d.set_item("detected", f.detected.name()).map_err(err)?;
+    d.set_item("active", f.active.name()).map_err(err)?;
+    d.set_item("lanes", f.active.lanes()).map_err(err)?;
+    let flags = PyDict::new(py);
+    for (name, on) in f.flags {
+        flags.set_item(name, on).map_err(err)?;
+    }
+    d.set_item("flags", flags).map_err(err)?;
+    Ok(d)
+}
+
 /// A recorded flight: time, states, controls and outputs per sample.
 #[pyclass(module = "acsim._core", name = "Trajectory", frozen)]
 #[derive(Debug, Clone)]

@@ -8,6 +8,10 @@
 //! special cases chosen by lane-wise selects). Accuracy: below 1 ulp in the model's ranges
 //! (tested against the platform's libm below).
 
+// The constants are written as fdlibm publishes them (more digits than a double holds, each
+// rounding to the intended double), so they can be checked against the source.
+#![allow(clippy::excessive_precision, clippy::approx_constant)]
+
 use super::lane::{Lane, Mask};
 
 /// `1.5 · 2^52`: adding and subtracting it rounds a double below 2^51 to an integer
@@ -198,6 +202,7 @@ pub fn powf<L: Lane>(base: L, exponent: f64) -> L {
 }
 
 #[cfg(test)]
+#[allow(clippy::needless_range_loop)]
 mod tests {
     use super::*;
     use crate::math::lane::Lanes;

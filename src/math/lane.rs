@@ -8,7 +8,30 @@
 //! elementary functions the model needs are in [`crate::math::elementary`], written once over
 //! this trait for the same reason.
 
+// Lane-wise loops index every array by the lane number on purpose: it is the shape the
+// reader (and the vectorizer) should see.
+#![allow(clippy::needless_range_loop, clippy::assign_op_pattern)]
+
 use core::ops::{Add, Div, Mul, Neg, Sub};
+
+/// `pick!(mask, a, b)`: `a` where `mask`, else `b` — each lane gets what the scalar gets,
+/// and a side no lane takes is not evaluated (the scalar evaluates only its branch; a block
+/// both only when its lanes disagree). A macro, not a function taking closures: closures the
+/// optimizer leaves out of line would be compiled without the dispatch clone's vector
+/// instructions ([`crate::math::cpu`]).
+#[macro_export]
+macro_rules! pick {
+    ($m:expr, $a:expr, $b:expr) => {{
+        let m = $m;
+        if $crate::math::lane::Mask::all(m) {
+            $a
+        } else if !$crate::math::lane::Mask::any(m) {
+            $b
+        } else {
+            $crate::math::lane::Lane::select(m, $a, $b)
+        }
+    }};
+}
 
 /// A lane-wise truth value: `bool` for `f64`, one `bool` per lane for [`Lanes`].
 pub trait Mask: Copy {
@@ -20,6 +43,8 @@ pub trait Mask: Copy {
     fn and(self, o: Self) -> Self;
     /// Lane-wise not.
     fn not(self) -> Self;
+    /// Write the lanes to the first lanes of `out`.
+    fn write(self, out: &mut [bool]);
 }
 
 impl Mask for bool {
@@ -39,6 +64,10 @@ impl Mask for bool {
     fn not(self) -> bool {
         !self
     }
+    #[inline(always)]
+    fn write(self, out: &mut [bool]) {
+        out[0] = self;
+    }
 }
 
 /// Lane-wise booleans of a [`Lanes`] block.
@@ -56,11 +85,23 @@ impl<const N: usize> Mask for MaskN<N> {
     }
     #[inline(always)]
     fn and(self, o: Self) -> Self {
-        MaskN(core::array::from_fn(|i| self.0[i] & o.0[i]))
+        let mut m = self.0;
+        for i in 0..N {
+            m[i] &= o.0[i];
+        }
+        MaskN(m)
     }
     #[inline(always)]
     fn not(self) -> Self {
-        MaskN(self.0.map(|b| !b))
+        let mut m = self.0;
+        for b in &mut m {
+            *b = !*b;
+        }
+        MaskN(m)
+    }
+    #[inline(always)]
+    fn write(self, out: &mut [bool]) {
+        out[..N].copy_from_slice(&self.0);
     }
 }
 
@@ -84,21 +125,33 @@ impl<const N: usize> Add<usize> for IndexN<N> {
     type Output = Self;
     #[inline(always)]
     fn add(self, k: usize) -> Self {
-        IndexN(self.0.map(|i| i + k))
+        let mut r = self.0;
+        for i in &mut r {
+            *i += k;
+        }
+        IndexN(r)
     }
 }
 impl<const N: usize> Add for IndexN<N> {
     type Output = Self;
     #[inline(always)]
     fn add(self, o: Self) -> Self {
-        IndexN(core::array::from_fn(|k| self.0[k] + o.0[k]))
+        let mut r = self.0;
+        for k in 0..N {
+            r[k] += o.0[k];
+        }
+        IndexN(r)
     }
 }
 impl<const N: usize> Mul<usize> for IndexN<N> {
     type Output = Self;
     #[inline(always)]
     fn mul(self, k: usize) -> Self {
-        IndexN(self.0.map(|i| i * k))
+        let mut r = self.0;
+        for i in &mut r {
+            *i *= k;
+        }
+        IndexN(r)
     }
 }
 impl<const N: usize> Index for IndexN<N> {}
@@ -136,13 +189,15 @@ pub trait Lane:
     fn from_fn(f: impl FnMut(usize) -> f64) -> Self;
     /// Lane `i`.
     fn lane(self, i: usize) -> f64;
+    /// The first [`Lane::LANES`] values of `s`, one per lane.
+    fn load(s: &[f64]) -> Self;
+    /// Write the lanes to the first [`Lane::LANES`] values of `out`.
+    fn store(self, out: &mut [f64]);
 
     /// Square root (correctly rounded).
     fn sqrt(self) -> Self;
     /// Absolute value.
     fn abs(self) -> Self;
-    /// Largest integer not above (exact).
-    fn floor(self) -> Self;
     /// Lane-wise minimum (`self` where either is NaN, as `f64::min` takes the other).
     fn min(self, o: Self) -> Self;
     /// Lane-wise maximum.
@@ -160,9 +215,6 @@ pub trait Lane:
     fn is_finite(self) -> Self::Mask;
     /// `a` where `m`, else `b`.
     fn select(m: Self::Mask, a: Self, b: Self) -> Self;
-    /// `a()` where `m`, else `b()`: the scalar evaluates only the branch it takes, the
-    /// lanes evaluate both and blend. Each lane gets what the scalar gets.
-    fn pick(m: Self::Mask, a: impl FnOnce() -> Self, b: impl FnOnce() -> Self) -> Self;
 
     /// The raw bits.
     fn to_bits(self) -> Self::Bits;
@@ -212,16 +264,20 @@ impl Lane for f64 {
         self
     }
     #[inline(always)]
+    fn load(s: &[f64]) -> f64 {
+        s[0]
+    }
+    #[inline(always)]
+    fn store(self, out: &mut [f64]) {
+        out[0] = self;
+    }
+    #[inline(always)]
     fn sqrt(self) -> f64 {
         f64::sqrt(self)
     }
     #[inline(always)]
     fn abs(self) -> f64 {
         f64::abs(self)
-    }
-    #[inline(always)]
-    fn floor(self) -> f64 {
-        f64::floor(self)
     }
     #[inline(always)]
     fn min(self, o: f64) -> f64 {
@@ -260,14 +316,6 @@ impl Lane for f64 {
         }
     }
     #[inline(always)]
-    fn pick(m: bool, a: impl FnOnce() -> f64, b: impl FnOnce() -> f64) -> f64 {
-        if m {
-            a()
-        } else {
-            b()
-        }
-    }
-    #[inline(always)]
     fn to_bits(self) -> u64 {
         f64::to_bits(self)
     }
@@ -297,9 +345,8 @@ impl Lane for f64 {
     }
 }
 
-/// `N` aircraft's values of one quantity, side by side (one SIMD register at N = 8 with
-/// AVX-512, two with AVX2 at 4 lanes each; the compiler picks the instructions of the
-/// dispatch level the kernel was compiled for, [`crate::math::cpu`]).
+/// `N` aircraft's values of one quantity, side by side, as a plain array: the portable lane
+/// type (CPUs without the x86 vector types of [`crate::math::simd_x86`], and tests).
 #[derive(Debug, Clone, Copy, PartialEq)]
 #[repr(C, align(64))]
 pub struct Lanes<const N: usize>(pub [f64; N]);
@@ -310,14 +357,22 @@ macro_rules! lanewise {
             type Output = Self;
             #[inline(always)]
             fn $f(self, o: Self) -> Self {
-                Lanes(core::array::from_fn(|i| self.0[i] $op o.0[i]))
+                let mut r = self.0;
+                for i in 0..N {
+                    r[i] = self.0[i] $op o.0[i];
+                }
+                Lanes(r)
             }
         }
         impl<const N: usize> $tr<f64> for Lanes<N> {
             type Output = Self;
             #[inline(always)]
             fn $f(self, o: f64) -> Self {
-                Lanes(self.0.map(|v| v $op o))
+                let mut r = self.0;
+                for v in &mut r {
+                    *v = *v $op o;
+                }
+                Lanes(r)
             }
         }
     };
@@ -331,22 +386,38 @@ impl<const N: usize> Neg for Lanes<N> {
     type Output = Self;
     #[inline(always)]
     fn neg(self) -> Self {
-        Lanes(self.0.map(|v| -v))
+        let mut r = self.0;
+        for v in &mut r {
+            *v = -*v;
+        }
+        Lanes(r)
     }
 }
 
 impl<const N: usize> Lanes<N> {
     #[inline(always)]
     fn map(self, f: impl Fn(f64) -> f64) -> Self {
-        Lanes(self.0.map(f))
+        let mut r = self.0;
+        for v in &mut r {
+            *v = f(*v);
+        }
+        Lanes(r)
     }
     #[inline(always)]
     fn zip(self, o: Self, f: impl Fn(f64, f64) -> f64) -> Self {
-        Lanes(core::array::from_fn(|i| f(self.0[i], o.0[i])))
+        let mut r = self.0;
+        for i in 0..N {
+            r[i] = f(self.0[i], o.0[i]);
+        }
+        Lanes(r)
     }
     #[inline(always)]
     fn cmp(self, o: Self, f: impl Fn(f64, f64) -> bool) -> MaskN<N> {
-        MaskN(core::array::from_fn(|i| f(self.0[i], o.0[i])))
+        let mut m = [false; N];
+        for i in 0..N {
+            m[i] = f(self.0[i], o.0[i]);
+        }
+        MaskN(m)
     }
 }
 
@@ -361,12 +432,26 @@ impl<const N: usize> Lane for Lanes<N> {
         Lanes([v; N])
     }
     #[inline(always)]
-    fn from_fn(f: impl FnMut(usize) -> f64) -> Self {
-        Lanes(core::array::from_fn(f))
+    fn from_fn(mut f: impl FnMut(usize) -> f64) -> Self {
+        let mut r = [0.0; N];
+        for (i, v) in r.iter_mut().enumerate() {
+            *v = f(i);
+        }
+        Lanes(r)
     }
     #[inline(always)]
     fn lane(self, i: usize) -> f64 {
         self.0[i]
+    }
+    #[inline(always)]
+    fn load(s: &[f64]) -> Self {
+        let mut r = [0.0; N];
+        r.copy_from_slice(&s[..N]);
+        Lanes(r)
+    }
+    #[inline(always)]
+    fn store(self, out: &mut [f64]) {
+        out[..N].copy_from_slice(&self.0);
     }
     #[inline(always)]
     fn sqrt(self) -> Self {
@@ -375,10 +460,6 @@ impl<const N: usize> Lane for Lanes<N> {
     #[inline(always)]
     fn abs(self) -> Self {
         self.map(f64::abs)
-    }
-    #[inline(always)]
-    fn floor(self) -> Self {
-        self.map(f64::floor)
     }
     #[inline(always)]
     fn min(self, o: Self) -> Self {
@@ -406,52 +487,76 @@ impl<const N: usize> Lane for Lanes<N> {
     }
     #[inline(always)]
     fn is_finite(self) -> MaskN<N> {
-        MaskN(self.0.map(f64::is_finite))
+        let mut m = [false; N];
+        for i in 0..N {
+            m[i] = self.0[i].is_finite();
+        }
+        MaskN(m)
     }
     #[inline(always)]
     fn select(m: MaskN<N>, a: Self, b: Self) -> Self {
-        Lanes(core::array::from_fn(
-            |i| if m.0[i] { a.0[i] } else { b.0[i] },
-        ))
-    }
-    #[inline(always)]
-    fn pick(m: MaskN<N>, a: impl FnOnce() -> Self, b: impl FnOnce() -> Self) -> Self {
-        // Skip a side no lane takes (whole blocks usually agree: same engine regime).
-        if m.all() {
-            a()
-        } else if !m.any() {
-            b()
-        } else {
-            Self::select(m, a(), b())
+        let mut r = b.0;
+        for i in 0..N {
+            if m.0[i] {
+                r[i] = a.0[i];
+            }
         }
+        Lanes(r)
     }
     #[inline(always)]
     fn to_bits(self) -> [u64; N] {
-        self.0.map(f64::to_bits)
+        let mut b = [0u64; N];
+        for i in 0..N {
+            b[i] = self.0[i].to_bits();
+        }
+        b
     }
     #[inline(always)]
     fn from_bits(b: [u64; N]) -> Self {
-        Lanes(b.map(f64::from_bits))
+        let mut r = [0.0; N];
+        for i in 0..N {
+            r[i] = f64::from_bits(b[i]);
+        }
+        Lanes(r)
     }
     #[inline(always)]
-    fn map_bits(b: [u64; N], f: impl Fn(u64) -> u64) -> [u64; N] {
-        b.map(f)
+    fn map_bits(mut b: [u64; N], f: impl Fn(u64) -> u64) -> [u64; N] {
+        for v in &mut b {
+            *v = f(*v);
+        }
+        b
     }
     #[inline(always)]
     fn test_bits(b: [u64; N], f: impl Fn(u64) -> bool) -> MaskN<N> {
-        MaskN(b.map(f))
+        let mut m = [false; N];
+        for i in 0..N {
+            m[i] = f(b[i]);
+        }
+        MaskN(m)
     }
     #[inline(always)]
     fn segment(s: Self, last: usize) -> IndexN<N> {
-        IndexN(s.0.map(|v| segment_of(v, last)))
+        let mut k = [0usize; N];
+        for i in 0..N {
+            k[i] = segment_of(s.0[i], last);
+        }
+        IndexN(k)
     }
     #[inline(always)]
     fn index_with(self, f: impl Fn(f64) -> usize) -> IndexN<N> {
-        IndexN(self.0.map(f))
+        let mut k = [0usize; N];
+        for i in 0..N {
+            k[i] = f(self.0[i]);
+        }
+        IndexN(k)
     }
     #[inline(always)]
     fn gather(values: &[f64], i: IndexN<N>) -> Self {
-        Lanes(i.0.map(|k| values[k]))
+        let mut r = [0.0; N];
+        for l in 0..N {
+            r[l] = values[i.0[l]];
+        }
+        Lanes(r)
     }
 }
 

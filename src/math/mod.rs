@@ -5,6 +5,8 @@ pub mod cpu;
 pub mod elementary;
 pub mod lane;
 pub mod quaternion;
+#[cfg(target_arch = "x86_64")]
+pub(crate) mod simd_x86;
 pub mod solve;
 pub mod table;
 pub mod vec3;

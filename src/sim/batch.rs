@@ -9,8 +9,8 @@ use crate::aircraft::f16_model::kernel::LaneParams;
 use crate::aircraft::f16_model::F16;
 use crate::error::SimError;
 use crate::math::cpu::SimdLevel;
-use crate::math::lane::{Lane, Lanes, Mask, MaskN};
-use crate::sim::integrators::{rk4_lanes, Integrator};
+use crate::math::lane::{Lane, Mask};
+use crate::sim::integrators::{rk4_lanes, Integrator, LaneRhs};
 use crate::sim::simulation::{Simulation, StepStatus};
 
 /// Aircraft per block: the widest level's lanes (AVX-512 runs a block as one vector of 8,
@@ -37,11 +37,7 @@ pub fn step_all(
     level: SimdLevel,
     mut done: impl FnMut(usize, Result<StepStatus, SimError>),
 ) -> usize {
-    let level = if level.is_supported() {
-        level
-    } else {
-        SimdLevel::Baseline
-    };
+    let level = supported(level);
     let mut waiting: Vec<usize> = Vec::with_capacity(sims.len());
     for (i, sim) in sims.iter_mut().enumerate() {
         if lane_ready(sim, dt_s) {
@@ -101,6 +97,11 @@ fn step_block(
     level: SimdLevel,
     done: &mut impl FnMut(usize, Result<StepStatus, SimError>),
 ) -> usize {
+    if rows.len() == 1 {
+        // One flight gains nothing from the lanes: its own step is the same arithmetic.
+        done(rows[0], sims[rows[0]].step(dt_s));
+        return 0;
+    }
     // A short block repeats its first row in the spare lanes (their results unused).
     for lane in 0..BLOCK {
         let row = if lane < rows.len() {
@@ -165,68 +166,257 @@ fn load_lane(b: &mut Block, lane: usize, sim: &Simulation<F16>, h: f64) {
     }
 }
 
-/// Integrate the block's `n` sub-steps of `h` at `level`; the lanes whose every stage was in
-/// the model's domain and whose state stayed finite.
-fn integrate(level: SimdLevel, ac: &F16, b: &mut Block, n: u64, h: f64) -> [bool; BLOCK] {
-    match level {
-        #[cfg(target_arch = "x86_64")]
-        // SAFETY: `step_all` chose the level only if the CPU supports it.
-        SimdLevel::Avx512 => unsafe { integrate_avx512(ac, b, n, h) },
-        #[cfg(target_arch = "x86_64")]
-        // SAFETY: as above.
-        SimdLevel::Avx2 => unsafe { integrate_avx2(ac, b, n, h) },
-        _ => integrate_lanes::<2>(ac, b, n, h),
-    }
-}
-
-/// [`integrate_lanes`] compiled for AVX-512, one block as one 8-lane vector.
-#[cfg(target_arch = "x86_64")]
-#[target_feature(enable = "avx512f,avx512dq,avx512vl,avx2,avx")]
-unsafe fn integrate_avx512(ac: &F16, b: &mut Block, n: u64, h: f64) -> [bool; BLOCK] {
-    integrate_lanes::<8>(ac, b, n, h)
-}
-
-/// [`integrate_lanes`] compiled for AVX2, one block as two 4-lane vectors.
-#[cfg(target_arch = "x86_64")]
-#[target_feature(enable = "avx2,avx")]
-unsafe fn integrate_avx2(ac: &F16, b: &mut Block, n: u64, h: f64) -> [bool; BLOCK] {
-    integrate_lanes::<4>(ac, b, n, h)
-}
-
-/// The block as `BLOCK / W` groups of `W` lanes, each through `n` RK4 sub-steps of the lane
-/// kernel. Inlined into each dispatch clone, so the whole kernel is compiled for its level.
-#[inline(always)]
-fn integrate_lanes<const W: usize>(ac: &F16, b: &mut Block, n: u64, h: f64) -> [bool; BLOCK] {
-    let mut ok = [false; BLOCK];
-    for g in 0..BLOCK / W {
-        let lanes = |v: &[f64; BLOCK]| Lanes::<W>(core::array::from_fn(|i| v[g * W + i]));
-        let p = LaneParams {
-            xcg: lanes(&b.xcg),
-            wind_ned_fps: core::array::from_fn(|k| lanes(&b.wind[k])),
-        };
-        let mut x: [Lanes<W>; 13] = core::array::from_fn(|k| lanes(&b.x[k]));
-        let mut valid = MaskN([true; W]);
-        let surfaces = &b.surfaces;
-        for k in 0..n as usize {
-            x = rk4_lanes(
-                |stage, xs: &[Lanes<W>; 13]| {
-                    let u: [Lanes<W>; 4] =
-                        core::array::from_fn(|c| lanes(&surfaces[2 * k + stage][c]));
-                    let (xd, _, m) = ac.derivatives_lanes(xs, &u, &p);
-                    valid = valid.and(m);
-                    xd
-                },
-                &x,
-                h,
-            );
-            for v in &x {
-                valid = valid.and(v.is_finite());
+/// `fn $name(level, args…)`: the generic `$lanes::<L>(args…)` compiled three times — for
+/// AVX-512 (8 lanes), AVX2 (4) and baseline x86-64 (SSE2, 2) — and the clone for `level`
+/// called. The generic code is `#[inline(always)]` down to the lane operations
+/// ([`crate::math::simd_x86`]), so each clone's whole kernel is compiled for its instructions.
+macro_rules! dispatch {
+    ($(#[$doc:meta])* fn $name:ident => $lanes:ident($($a:ident: $t:ty),*) -> $r:ty) => {
+        $(#[$doc])*
+        fn $name(level: SimdLevel, $($a: $t),*) -> $r {
+            #[cfg(target_arch = "x86_64")]
+            {
+                use crate::math::simd_x86::{F64x2, F64x4, F64x8};
+                #[target_feature(enable = "avx512f,avx512dq,avx512vl,avx2,avx")]
+                fn avx512($($a: $t),*) -> $r {
+                    $lanes::<F64x8>($($a),*)
+                }
+                #[target_feature(enable = "avx2,avx")]
+                fn avx2($($a: $t),*) -> $r {
+                    $lanes::<F64x4>($($a),*)
+                }
+                match level {
+                    // SAFETY: the callers pass a level only if the CPU supports it.
+                    SimdLevel::Avx512 => unsafe { avx512($($a),*) },
+                    // SAFETY: as above.
+                    SimdLevel::Avx2 => unsafe { avx2($($a),*) },
+                    SimdLevel::Baseline => $lanes::<F64x2>($($a),*),
+                }
+            }
+            #[cfg(not(target_arch = "x86_64"))]
+            {
+                let _ = level;
+                $lanes::<crate::math::lane::Lanes<2>>($($a),*)
             }
         }
-        for (k, v) in x.iter().enumerate() {
-            b.x[k][g * W..(g + 1) * W].copy_from_slice(&v.0);
-        }
-        ok[g * W..(g + 1) * W].copy_from_slice(&valid.0);
+    };
+}
+
+dispatch! {
+    /// Integrate the block's `n` sub-steps of `h` at `level`; the lanes whose every stage
+    /// was in the model's domain and whose state stayed finite.
+    fn integrate => integrate_lanes(ac: &F16, b: &mut Block, n: u64, h: f64) -> [bool; BLOCK]
+}
+
+dispatch! {
+    /// The derivative and outputs of the block's states under its first stage's surfaces
+    /// at `level`, into `xd` and `y`; the lanes where it is defined.
+    fn derive => derive_lanes(
+        ac: &F16,
+        b: &Block,
+        xd: &mut [[f64; BLOCK]; 13],
+        y: &mut [[f64; BLOCK]; 6]
+    ) -> [bool; BLOCK]
+}
+
+/// Group `g` (of [`Lane::LANES`] lanes) of every row of `rows`.
+#[inline(always)]
+fn groups<L: Lane, const R: usize>(rows: &[[f64; BLOCK]; R], g: usize) -> [L; R] {
+    let w = L::LANES;
+    let mut r = [L::splat(0.0); R];
+    for (k, v) in r.iter_mut().enumerate() {
+        *v = L::load(&rows[k][g * w..]);
+    }
+    r
+}
+
+/// Write `v` to group `g` of every row of `rows`.
+#[inline(always)]
+fn put_groups<L: Lane, const R: usize>(rows: &mut [[f64; BLOCK]; R], g: usize, v: &[L; R]) {
+    let w = L::LANES;
+    for (row, x) in rows.iter_mut().zip(v) {
+        x.store(&mut row[g * w..]);
+    }
+}
+
+/// The block's lane parameters of group `g`.
+#[inline(always)]
+fn params<L: Lane>(b: &Block, g: usize) -> LaneParams<L> {
+    LaneParams {
+        xcg: L::load(&b.xcg[g * L::LANES..]),
+        wind_ned_fps: groups(&b.wind, g),
+    }
+}
+
+/// The block's derivative, `BLOCK / LANES` groups of lanes.
+#[inline(always)]
+fn derive_lanes<L: Lane>(
+    ac: &F16,
+    b: &Block,
+    xd: &mut [[f64; BLOCK]; 13],
+    y: &mut [[f64; BLOCK]; 6],
+) -> [bool; BLOCK] {
+    let mut ok = [false; BLOCK];
+    for g in 0..BLOCK / L::LANES {
+        let x: [L; 13] = groups(&b.x, g);
+        let u: [L; 4] = groups(&b.surfaces[0], g);
+        let (d, o, m) = ac.derivatives_lanes(&x, &u, &params(b, g));
+        put_groups(xd, g, &d);
+        put_groups(y, g, &o);
+        m.write(&mut ok[g * L::LANES..]);
     }
     ok
+}
+
+/// The lane kernel's rates at a stage of a block group's sub-step, the surfaces taken from
+/// the block, and the lanes' validity gathered on the way.
+struct BlockRhs<'a, L: Lane> {
+    ac: &'a F16,
+    p: LaneParams<L>,
+    surfaces: &'a [[[f64; BLOCK]; 4]],
+    group: usize,
+    sub_step: usize,
+    valid: L::Mask,
+}
+
+impl<L: Lane> LaneRhs<L, 13> for BlockRhs<'_, L> {
+    #[inline(always)]
+    fn rates(&mut self, stage: usize, x: &[L; 13]) -> [L; 13] {
+        let u = groups(&self.surfaces[2 * self.sub_step + stage], self.group);
+        let (xd, _, m) = self.ac.derivatives_lanes(x, &u, &self.p);
+        self.valid = self.valid.and(m);
+        xd
+    }
+}
+
+/// The block as `BLOCK / LANES` groups of lanes, each through `n` RK4 sub-steps of the lane
+/// kernel. Inlined into each dispatch clone, so the whole kernel is compiled for its level.
+#[inline(always)]
+fn integrate_lanes<L: Lane>(ac: &F16, b: &mut Block, n: u64, h: f64) -> [bool; BLOCK] {
+    let mut ok = [false; BLOCK];
+    for g in 0..BLOCK / L::LANES {
+        let mut x: [L; 13] = groups(&b.x, g);
+        let all = L::splat(0.0).ge(L::splat(0.0));
+        let mut rhs = BlockRhs {
+            ac,
+            p: params(b, g),
+            surfaces: &b.surfaces,
+            group: g,
+            sub_step: 0,
+            valid: all,
+        };
+        for k in 0..n as usize {
+            rhs.sub_step = k;
+            x = rk4_lanes(&mut rhs, &x, h);
+            for v in &x {
+                rhs.valid = rhs.valid.and(v.is_finite());
+            }
+        }
+        put_groups(&mut b.x, g, &x);
+        rhs.valid.write(&mut ok[g * L::LANES..]);
+    }
+    ok
+}
+
+/// A batch call's inputs do not fit together, or a row is outside the model's domain.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum BatchError {
+    /// An input or output slice has the wrong length.
+    #[error("{what}: expected {expected} rows, got {got}")]
+    Length {
+        /// Which slice.
+        what: &'static str,
+        /// Rows expected (the states' count).
+        expected: usize,
+        /// Rows given.
+        got: usize,
+    },
+    /// The model is not defined at a row (the first such row).
+    #[error("row {row}: {source}")]
+    Model {
+        /// The row.
+        row: usize,
+        /// Why.
+        #[source]
+        source: crate::error::ModelError,
+    },
+}
+
+/// The derivative and outputs of `ac` at each row `(x[i], u[i])` into `out[i]` — what
+/// [`crate::Aircraft::derivatives`] gives, bit for bit — in blocks of lanes at `level`
+/// (capped at what the CPU supports). On error `out` may be partly written.
+pub fn derivatives_all(
+    ac: &F16,
+    x: &[[f64; 13]],
+    u: &[[f64; 4]],
+    level: SimdLevel,
+    out: &mut [([f64; 13], [f64; 6])],
+) -> Result<(), BatchError> {
+    use crate::model::aircraft::Aircraft;
+    for (what, got) in [("controls", u.len()), ("out", out.len())] {
+        if got != x.len() {
+            return Err(BatchError::Length {
+                what,
+                expected: x.len(),
+                got,
+            });
+        }
+    }
+    let scalar = |i: usize| {
+        ac.derivatives(&x[i], &u[i])
+            .map(|d| (d.state_dot, d.outputs))
+            .map_err(|source| BatchError::Model { row: i, source })
+    };
+    if !ac.is_calm() {
+        for (i, o) in out.iter_mut().enumerate() {
+            *o = scalar(i)?;
+        }
+        return Ok(());
+    }
+    let level = supported(level);
+    let mut b = Block::new(0);
+    let p = ac.lane_params();
+    b.xcg = [p.xcg; BLOCK];
+    for k in 0..3 {
+        b.wind[k] = [p.wind_ned_fps[k]; BLOCK];
+    }
+    let (mut xd, mut y) = ([[0.0; BLOCK]; 13], [[0.0; BLOCK]; 6]);
+    for start in (0..x.len()).step_by(BLOCK) {
+        let rows = start..(start + BLOCK).min(x.len());
+        for lane in 0..BLOCK {
+            let i = if start + lane < rows.end {
+                start + lane
+            } else {
+                start
+            };
+            for (row, v) in b.x.iter_mut().zip(&x[i]) {
+                row[lane] = *v;
+            }
+            for (row, v) in b.surfaces[0].iter_mut().zip(&u[i]) {
+                row[lane] = *v;
+            }
+        }
+        let ok = derive(level, ac, &b, &mut xd, &mut y);
+        for (lane, i) in rows.enumerate() {
+            out[i] = if ok[lane] {
+                (
+                    core::array::from_fn(|k| xd[k][lane]),
+                    core::array::from_fn(|k| y[k][lane]),
+                )
+            } else {
+                // The scalar derivative fails where a lane does, and says why.
+                scalar(i)?
+            };
+        }
+    }
+    Ok(())
+}
+
+/// `level` if the CPU supports it, else the baseline.
+fn supported(level: SimdLevel) -> SimdLevel {
+    if level.is_supported() {
+        level
+    } else {
+        SimdLevel::Baseline
+    }
 }

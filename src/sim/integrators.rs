@@ -195,22 +195,42 @@ pub fn rk4_combine<L: Lane>(x: L, k: [L; 4], h6: f64) -> L {
     x + (k[0] + (k[1] + k[2]) * 2.0 + k[3]) * h6
 }
 
-/// One RK4 step of `N` states over lanes ([`Lane`]): the arithmetic of [`rk4_step_at`], with
-/// the stage given to `f` as 0 (start), 1 (midpoint, twice) or 2 (end) instead of its time.
+/// The right-hand side of [`rk4_lanes`]: the state rates at a stage — 0 (start), 1
+/// (midpoint, twice) or 2 (end) — of the step. A trait rather than a closure: the method is
+/// `#[inline(always)]` into the caller, so it is compiled with the caller's vector
+/// instructions ([`crate::math::cpu`]).
+pub trait LaneRhs<L, const N: usize> {
+    /// The rates at `stage` and state `x`.
+    fn rates(&mut self, stage: usize, x: &[L; N]) -> [L; N];
+}
+
+/// One RK4 step of `N` states over lanes ([`Lane`]): the arithmetic of [`rk4_step_at`].
 #[inline(always)]
 pub fn rk4_lanes<L: Lane, const N: usize>(
-    mut f: impl FnMut(usize, &[L; N]) -> [L; N],
+    f: &mut impl LaneRhs<L, N>,
     x: &[L; N],
     h: f64,
 ) -> [L; N] {
-    // `x + c k`, element-wise, as StateVector::add_scaled computes it.
-    let stage = |k: &[L; N], c: f64| -> [L; N] { core::array::from_fn(|i| x[i] + k[i] * c) };
-    let k1 = f(0, x);
-    let k2 = f(1, &stage(&k1, 0.5 * h));
-    let k3 = f(1, &stage(&k2, 0.5 * h));
-    let k4 = f(2, &stage(&k3, h));
+    let k1 = f.rates(0, x);
+    let k2 = f.rates(1, &add_scaled_lanes(x, &k1, 0.5 * h));
+    let k3 = f.rates(1, &add_scaled_lanes(x, &k2, 0.5 * h));
+    let k4 = f.rates(2, &add_scaled_lanes(x, &k3, h));
     let h6 = h / 6.0;
-    core::array::from_fn(|i| rk4_combine(x[i], [k1[i], k2[i], k3[i], k4[i]], h6))
+    let mut out = *x;
+    for i in 0..N {
+        out[i] = rk4_combine(x[i], [k1[i], k2[i], k3[i], k4[i]], h6);
+    }
+    out
+}
+
+/// `x + c k`, element-wise, as [`StateVector::add_scaled`] computes it.
+#[inline(always)]
+fn add_scaled_lanes<L: Lane, const N: usize>(x: &[L; N], k: &[L; N], c: f64) -> [L; N] {
+    let mut out = *x;
+    for i in 0..N {
+        out[i] = x[i] + k[i] * c;
+    }
+    out
 }
 
 // Dormand–Prince 5(4) tableau (Hairer, Nørsett & Wanner, Table 5.2): row `Ai` holds

@@ -36,6 +36,7 @@ from acsim._core import (
     Trajectory,
     TrimResult,
     __version__,
+    cpu_features,
     gravity,
 )
 from acsim.baseline import AutopilotPolicy
@@ -45,6 +46,7 @@ __all__ = [
     "Autopilot",
     "AutopilotPolicy",
     "gravity",
+    "cpu_features",
     "INFO_OFFSETS",
     "LinearModel",
     "Simulation",

@@ -88,20 +88,31 @@ pub fn coefficients<L: Lane>(d: &F16Data, i: &AeroInput<L>) -> Coefficients<L> {
     let cnt = sign_b * d.cn.at_2d(abs_b, a) + d.dnda.at_2d(b, a) * dail + d.dndr.at_2d(b, a) * drdr;
 
     // Damping (DAMP): D = [CXq, CYr, CYp, CZq, Clr, Clp, Cmq, Cnr, Cnp].
-    let dmp = |n: usize| d.damping[n].at_1d(a);
+    let t = &d.damping;
+    let dmp = [
+        t[0].at_1d(a),
+        t[1].at_1d(a),
+        t[2].at_1d(a),
+        t[3].at_1d(a),
+        t[4].at_1d(a),
+        t[5].at_1d(a),
+        t[6].at_1d(a),
+        t[7].at_1d(a),
+        t[8].at_1d(a),
+    ];
     let tvt = L::splat(0.5) / i.vt_fps;
     let b2v = tvt * k.span_ft;
     let cq = i.q_rps * k.mean_chord_ft * tvt;
     let (p, r) = (i.p_rps, i.r_rps);
 
-    let cxt = cxt + cq * dmp(0);
-    let cyt = cyt + b2v * (dmp(1) * r + dmp(2) * p);
-    let czt = czt + cq * dmp(3);
-    let clt = clt + b2v * (dmp(4) * r + dmp(5) * p);
+    let cxt = cxt + cq * dmp[0];
+    let cyt = cyt + b2v * (dmp[1] * r + dmp[2] * p);
+    let czt = czt + cq * dmp[3];
+    let clt = clt + b2v * (dmp[4] * r + dmp[5] * p);
     // Moment transfer from the reference c.g. to the actual one.
     let dx = L::splat(k.xcg_ref) - i.xcg;
-    let cmt = cmt + cq * dmp(6) + czt * dx;
-    let cnt = cnt + b2v * (dmp(7) * r + dmp(8) * p) - cyt * dx * k.chord_over_span;
+    let cmt = cmt + cq * dmp[6] + czt * dx;
+    let cnt = cnt + b2v * (dmp[7] * r + dmp[8] * p) - cyt * dx * k.chord_over_span;
 
     Coefficients {
         cx: cxt,

@@ -158,7 +158,6 @@ impl F16 {
 #[inline(always)]
 pub fn in_domain<L: Lane>(x: &[L; 13], u: &[L; 4]) -> L::Mask {
     let half_pi = L::splat(core::f64::consts::FRAC_PI_2);
-    let within = |v: L, lo: L, hi: L| v.gt(lo).and(v.lt(hi));
     let mut ok = within(x[idx::VT], L::splat(0.0), L::splat(f64::INFINITY))
         .and(within(x[idx::BETA], -half_pi, half_pi))
         .and(within(x[idx::THETA], -half_pi, half_pi))
@@ -171,4 +170,10 @@ pub fn in_domain<L: Lane>(x: &[L; 13], u: &[L; 4]) -> L::Mask {
         ok = ok.and(v.is_finite());
     }
     ok
+}
+
+/// `lo < v < hi` (the open domains of [`in_domain`]).
+#[inline(always)]
+fn within<L: Lane>(v: L, lo: L, hi: L) -> L::Mask {
+    v.gt(lo).and(v.lt(hi))
 }

@@ -217,6 +217,7 @@ class F16VectorEnv(VectorEnv[np.ndarray, np.ndarray, np.ndarray]):
         reset_noise_scale: float = _D["reset_noise_scale"],
         actuators: bool = _D["actuators"],
         randomize: Optional[RandomizeSpec] = None,
+        simd: Optional[str] = None,
     ) -> None:
         if render_mode is not None and render_mode not in self.metadata["render_modes"]:
             raise ValueError(f"render_mode must be None or 'rgb_array', got {render_mode!r}")
@@ -250,8 +251,12 @@ class F16VectorEnv(VectorEnv[np.ndarray, np.ndarray, np.ndarray]):
             self._rand,
             max_episode_steps=self.max_episode_steps,
             num_threads=self.num_threads,
+            simd=simd,
             **_settings(locals()),
         )
+        #: The vector level the aircraft are stepped at (``acsim.cpu_features()``; every
+        #: level gives the same results bit for bit).
+        self.simd: str = self._batch.simd
         self._obs_len = len(self.obs_names)
         self._info_len = _TARGET + len(self.target_names) + len(self.reward_terms) + 1
         self.single_observation_space = spaces.Box(

@@ -126,7 +126,11 @@ VECTOR = """
     stepped in Rust on ``num_threads`` threads (default: the CPU count) with the GIL released,
     ``NEXT_STEP`` autoreset (``autoreset_mode="same_step"`` optional). It is a drop-in
     replacement for ``SyncVectorEnv`` of this env (``vectorization_mode="sync"``): same sub-env
-    seeds (``seed + i``), autoreset, time limit and infos, bit for bit.
+    seeds (``seed + i``), autoreset, time limit and infos, bit for bit. Calm-air aircraft fly
+    in blocks of SIMD lanes at the best level the CPU has (``acsim.cpu_features()``;
+    ``simd="baseline" | "avx2" | "avx512"`` caps it, the attribute ``simd`` tells which runs);
+    every level gives the same numbers. Threads are used from 128 envs on (below that one
+    thread is faster), each taking whole blocks of 8 aircraft.
 """
 
 VERSION = """
