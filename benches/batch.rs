@@ -52,7 +52,7 @@ fn batch_step_ns(n: usize, level: SimdLevel, rounds: usize) -> f64 {
     let reps = (20_000 / n).max(1) as u32;
     median_ns(rounds, reps, || {
         let mut refs: Vec<&mut Simulation<F16>> = sims.iter_mut().collect();
-        step_all(&mut refs, 0.01, level, |_, r| {
+        step_all(&mut refs, 0.01, level, |_, r, _| {
             black_box(r).unwrap();
         });
         // Back to the start before the flights leave the envelope.
@@ -87,7 +87,7 @@ fn bench(c: &mut Criterion) {
             g.bench_function(format!("{level}/{n}"), |b| {
                 b.iter(|| {
                     let mut refs: Vec<&mut Simulation<F16>> = sims.iter_mut().collect();
-                    step_all(&mut refs, 0.01, level, |_, r| {
+                    step_all(&mut refs, 0.01, level, |_, r, _| {
                         black_box(r).unwrap();
                     });
                     if sims[0].time_s() > 5.0 {

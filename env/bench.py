@@ -11,6 +11,14 @@ figure also with ``actuators=False``) and of moderate turbulence; and, when the 
 package is installed,
 JSBSim's f16 stepped at the same rates. Actions are pre-sampled (``Box.sample()`` alone costs
 ≈ 26 µs).
+
+Then "vector env by SIMD level": the native vector env's env-steps/s at N = 64, 256, 1024, 4096
+(quick: 64, 1024), on 1 and 2 threads, at 1 and 10 RK4 sub-steps per env-step (agent_hz = 100
+and 10, sim_hz = 100), for each SIMD level the CPU has (``acsim.cpu_features()["detected"]``;
+baseline < avx2 < avx512; the others are reported as skipped), with the ratios level vs
+baseline and 2 threads vs 1, all measured in this run, and the figures at N = 4096 on 2 threads
+marked against the targets (1 sub-step ≥ 5 M env-steps/s with AVX-512; 10 sub-steps ≥ 0.8 M).
+The full run takes a few minutes on a 2-core machine.
 """
 
 from __future__ import annotations
@@ -22,7 +30,7 @@ from typing import Any, Callable
 import gymnasium as gym
 import numpy as np
 
-import acsim  # noqa: F401  (registers the envs)
+import acsim  # (also registers the envs)
 from acsim.envs import F16AltitudeHoldEnv
 
 ENV_ID = "acsim/F16AltitudeHold-v0"
@@ -102,12 +110,79 @@ def jsbsim_rate(steps: int, sub: int) -> float | None:
     return rate(one, steps)
 
 
+SIMD_LEVELS = ("baseline", "avx2", "avx512")
+# The targets of the issue, env-steps/s of the native vector env at N = 4096 on 2 threads.
+TARGETS = {1: 5e6, 10: 0.8e6}
+TARGETS_TEXT = "1 sub-step, N=4096, 2 threads: >= 5 M env-steps/s (AVX-512); 10 sub-steps: >= 0.8 M"
+
+
+def simd_section(quick: bool) -> None:
+    """The native vector env's env-steps/s by SIMD level, threads and sub-steps (this run)."""
+    feats = acsim.cpu_features()
+    detected = feats["detected"]
+    levels = [lv for lv in SIMD_LEVELS if SIMD_LEVELS.index(lv) <= SIMD_LEVELS.index(detected)]
+    sizes = [64, 1024] if quick else [64, 256, 1024, 4096]
+    threads = (1, 2)
+    # Env-steps per measurement (best of 3): ~100 k at 1 sub-step, ~20 k at 10 (quick: a quarter).
+    budget = {1: 25_000, 10: 5_000} if quick else {1: 100_000, 10: 20_000}
+    print("vector env by SIMD level (native vector env, env-steps/s, best of 3, sim_hz = 100)")
+    print(f"  detected: {detected} (active: {feats['active']}, {feats['lanes']} lanes); measuring: {', '.join(levels)}")
+    for lv in SIMD_LEVELS:
+        if lv not in levels:
+            print(f"  skipped: CPU lacks {lv}")
+    rates: dict[tuple[int, int, int, str], float] = {}
+    for sub in (1, 10):
+        for n in sizes:
+            steps = max(5, budget[sub] // n)
+            for th in threads:
+                for lv in levels:  # levels innermost: compared figures are measured close in time
+                    env = gym.make_vec(
+                        ENV_ID, num_envs=n, num_threads=th, simd=lv, agent_hz=100.0 / sub, sim_hz=100.0
+                    )
+                    ran = getattr(env, "simd", getattr(env.unwrapped, "simd", "?"))
+                    if ran != lv:
+                        print(f"  warning: simd={lv!r} ran {ran!r} (N={n}, {th} thread(s), {sub} sub-step(s))")
+                    rates[(sub, n, th, lv)] = vector(env, steps)
+                    env.close()
+    head = f"  {'sub':>3} {'N':>5} {'level':>8} {'1 thread':>12} {'2 threads':>12} {'2 vs 1':>7}"
+    head += f" {'vs base, 1 thr':>14} {'vs base, 2 thr':>14}"
+    for sub in (1, 10):
+        print(head)
+        for n in sizes:
+            for lv in levels:
+                r1, r2 = rates[(sub, n, 1, lv)], rates[(sub, n, 2, lv)]
+                b1, b2 = rates[(sub, n, 1, "baseline")], rates[(sub, n, 2, "baseline")]
+                print(
+                    f"  {sub:3d} {n:5d} {lv:>8} {r1:12,.0f} {r2:12,.0f} {r2 / r1:6.2f}×"
+                    f" {r1 / b1:13.2f}× {r2 / b2:13.2f}×"
+                )
+    print("  (below 128 envs the batch runs on one thread whatever num_threads says)")
+    print(f"  targets: {TARGETS_TEXT}")
+    n_t = 4096
+    if n_t not in sizes:
+        n_t = max(sizes)
+        print(f"  (quick run: N = {n_t} stands in for N = 4096 below)")
+    for sub in (1, 10):
+        for lv in levels:
+            r = rates[(sub, n_t, 2, lv)]
+            ok = "meets" if r >= TARGETS[sub] else "BELOW"
+            note = "  (the target is stated for AVX-512)" if sub == 1 and lv != "avx512" else ""
+            print(
+                f"    {sub:2d} sub-step(s), N={n_t}, 2 threads, {lv:>8}: {r / 1e6:6.3f} M/s"
+                f" vs target {TARGETS[sub] / 1e6:.1f} M: {ok} ({r / TARGETS[sub]:.0%}){note}"
+            )
+    if "avx512" not in levels:
+        print("    AVX-512 target not measurable: CPU lacks avx512")
+
+
 def main() -> None:
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("--quick", action="store_true")
     a = p.parse_args()
     steps = 5_000 if a.quick else 20_000
     sizes = [64, 512] if a.quick else [64, 256, 1024, 4096]
+    print(f"cpu_features: {acsim.cpu_features()}")
+    print()
 
     noop = rate(lambda _k, e=NoOpEnv(), z=np.zeros(4, np.float32): e.step(z), steps * 5)
     noop_made = single(gym.wrappers.TimeLimit(NoOpEnv(), 10**9), steps)
@@ -154,6 +229,8 @@ def main() -> None:
             stxt = f"{'—':>14} {'—':>11}"
         print(f"  {n:5d} {r1:14,.0f} {r2:14,.0f} {r2 / r1:6.2f}× {stxt} {r2_off:15,.0f}")
     print("(targets: ≥ 100 k agent steps/s single env at 10 sub-steps; ≥ 2 M env-steps/s vector on 2 cores)")
+    print()
+    simd_section(a.quick)
 
 
 if __name__ == "__main__":

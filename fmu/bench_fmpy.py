@@ -1,7 +1,16 @@
 """Cost of one fmi2DoStep (F-16, 100 Hz, one RK4 sub-step) as a Python master sees it, side
 by side with the native core, all measured in this run:
 
-- native:      `acsim simulate` (the core's Simulation::step, from the CLI's wall time)
+- native (the baseline of the ratios): the core's simulation step itself, no recording, through
+  the Python package: `acsim.Simulation` set up as the FMU's default scenario (F-16, xcg 0.3,
+  trimmed wings-level at 600 ft/s and 10 000 ft, RK4, no actuators, calm air, internal step
+  0.01 s), controls held at trim, timed as `Simulation.step(N * 0.01)`: N RK4 steps of 0.01 s in
+  one native call (best of 5), per step. The per-call bookkeeping of a step (envelope and ground
+  checks) then runs once per N steps, so this is the integration cost; the next two rows bracket
+  it with one `Simulation.step(0.01)` per Python call, raw and minus the Python->native call
+  overhead (a loop of the `time_s` getter, measured here).
+- CLI:         `acsim simulate` flying 600 s, its reported wall time per step; this includes
+               the CLI's trajectory recording (shown for reference, not the baseline)
 - ctypes:      the FMU's fmi2DoStep called through a bare ctypes function pointer
 - FMU2Slave:   fmpy's FMU2Slave.doStep
 - cycle:       FMU2Slave setReal(4 inputs) + doStep + getReal(13 states)
@@ -24,6 +33,8 @@ from pathlib import Path
 
 from fmpy import extract, read_model_description, simulate_fmu
 from fmpy.fmi2 import FMU2Slave
+
+import acsim
 
 REPO = Path(__file__).resolve().parents[1]
 TARGET = Path(os.environ.get("CARGO_TARGET_DIR", REPO / "target"))
@@ -52,7 +63,31 @@ def main() -> None:
                           "--quiet"], capture_output=True, text=True, check=True)
     m = re.search(r"\((\d+) steps of .*?\) in ([0-9.]+) s wall", out.stdout)
     assert m, out.stdout
-    native_ns = float(m.group(2)) * 1e9 / int(m.group(1))
+    cli_ns = float(m.group(2)) * 1e9 / int(m.group(1))
+
+    # Native: the step itself, without recording, in the FMU's default scenario.
+    trim = acsim.F16(xcg=0.3).trim(vt_fps=600.0, alt_ft=10_000.0)
+    assert trim.kind == "wings_level", trim.kind
+
+    def new_sim() -> acsim.Simulation:
+        return acsim.Simulation(acsim.F16(xcg=0.3), trim.state, trim.controls, integrator="rk4", max_step_s=DT)
+
+    sim = new_sim()
+    native_ns = best_ns(a.steps, lambda n: sim.step(n * DT))  # n RK4 steps of DT in one native call
+    assert not sim.ended
+    per_call = new_sim()
+
+    def call_steps(n: int) -> None:
+        step = per_call.step
+        for _ in range(n):
+            step(DT)
+
+    def getter_calls(n: int) -> None:
+        for _ in range(n):
+            per_call.time_s  # noqa: B018
+
+    call_ns = best_ns(a.steps, call_steps)
+    overhead_ns = best_ns(a.steps, getter_calls)
 
     d = Path(tempfile.mkdtemp(prefix="acsim-bench-"))
     try:
@@ -105,10 +140,16 @@ def main() -> None:
         shutil.rmtree(d, ignore_errors=True)
 
     print(f"F-16, dt = {DT} s, RK4 (one sub-step); ns per step, ratio to native (this run):")
-    for name, ns in [("native Simulation::step (CLI)", native_ns), ("fmi2DoStep via bare ctypes", raw_ns),
+    print(f"  native = Simulation.step, {a.steps} steps in one native call, no recording (best of 5)")
+    for name, ns in [("native Simulation.step, N in one call", native_ns),
+                     ("Simulation.step per Python call", call_ns),
+                     ("  same minus call overhead", call_ns - overhead_ns),
+                     ("CLI wall time per step incl. recording", cli_ns),
+                     ("fmi2DoStep via bare ctypes", raw_ns),
                      ("fmpy FMU2Slave.doStep", slave_ns), ("fmpy setReal(4)+doStep+getReal(13)", cycle_ns),
                      ("fmpy simulate_fmu, per step", sim_ns)]:
         print(f"  {name:38s} {ns:10.0f} ns  {ns / native_ns:7.1f} x")
+    print(f"  (Python->native call overhead, time_s getter: {overhead_ns:.0f} ns)")
 
 
 if __name__ == "__main__":

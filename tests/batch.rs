@@ -114,7 +114,7 @@ fn every_level_flies_each_aircraft_exactly_as_its_own_step() {
         let mut rng = Rng(7);
         let trims: Vec<[f64; 4]> = scalar.iter().map(|s| *s.controls()).collect();
         let mut u = trims.clone();
-        let (mut errors, mut ended, mut in_lanes) = (0, 0, 0);
+        let (mut errors, mut ended, mut in_lanes, mut with_end) = (0, 0, 0, 0);
         for k in 0..steps {
             for (i, ui) in u.iter_mut().enumerate() {
                 if k % (20 + i) == 0 {
@@ -135,8 +135,12 @@ fn every_level_flies_each_aircraft_exactly_as_its_own_step() {
                 s.set_controls(*ui).unwrap();
             }
             let mut got: Vec<Option<Result<StepStatus, SimError>>> = vec![None; n];
+            let mut ends = vec![None; n];
             let mut refs: Vec<&mut Simulation<F16>> = batch.iter_mut().collect();
-            in_lanes += step_all(&mut refs, dt, level, |i, r| got[i] = Some(r));
+            in_lanes += step_all(&mut refs, dt, level, |i, r, end| {
+                got[i] = Some(r);
+                ends[i] = end;
+            });
             for i in 0..n {
                 let (a, b) = (&scalar[i], &batch[i]);
                 let g = got[i].take().expect("every flight reported");
@@ -159,6 +163,12 @@ fn every_level_flies_each_aircraft_exactly_as_its_own_step() {
                 );
                 assert_eq!(b.time_s().to_bits(), a.time_s().to_bits());
                 assert_eq!(b.events(), a.events(), "{level} flight {i} step {k}");
+                if let Some(e) = &ends[i] {
+                    let d = b.derivatives().unwrap();
+                    assert_eq!(bits(&e.state_dot), bits(&d.state_dot), "{level} {i} {k}");
+                    assert_eq!(bits(&e.outputs), bits(&d.outputs), "{level} {i} {k}");
+                    with_end += 1;
+                }
             }
         }
         eprintln!(

@@ -4,7 +4,7 @@
 //! for bit.
 
 use acsim::math::cpu::SimdLevel;
-use acsim::sim::batch::{step_all, BLOCK};
+use acsim::sim::batch::{step_all, EndDerivatives, BLOCK};
 use acsim::{SimError, Simulation, StepStatus, F16};
 
 use crate::config::{Overrides, TaskError, N_ACTIONS, N_RANDOM};
@@ -350,6 +350,7 @@ impl Rows<'_> {
             }
         }
         let mut flown: Vec<Option<Result<StepStatus, SimError>>> = vec![None; self.eps.len()];
+        let mut ends: Vec<Option<EndDerivatives>> = vec![None; self.eps.len()];
         {
             let mut sims: Vec<&mut Simulation<F16>> = self
                 .eps
@@ -358,8 +359,9 @@ impl Rows<'_> {
                 .filter(|(j, _)| steps_now[*j])
                 .map(|(_, ep)| ep.sim_mut())
                 .collect();
-            step_all(&mut sims, task.dt_s(), simd, |k, r| {
+            step_all(&mut sims, task.dt_s(), simd, |k, r, end| {
                 flown[stepping[k]] = Some(r);
+                ends[stepping[k]] = end;
             });
         }
         for (j, ep) in self.eps.iter_mut().enumerate() {
@@ -368,7 +370,7 @@ impl Rows<'_> {
                 o.terminated[j] = false;
                 o.truncated[j] = false;
             } else {
-                let r = task.end_step(ep, act(j), flown[j].take());
+                let r = task.end_step_with(ep, act(j), flown[j].take(), ends[j].take());
                 o.reward[j] = r.reward;
                 o.terminated[j] = r.terminated;
                 o.truncated[j] = max_steps.is_some_and(|m| ep.steps() >= m);

@@ -15,6 +15,7 @@ use core::f64::consts::{FRAC_PI_2, PI};
 use acsim::f16_model::{ctrl, POWER};
 use acsim::flight::{equip, fly, FlightError, FlightSpec, FlightVisitor, Start, Started};
 use acsim::rigid_body::idx;
+use acsim::sim::batch::EndDerivatives;
 use acsim::trim::TrimPoint;
 use acsim::turbulence::Severity;
 use acsim::{
@@ -70,14 +71,18 @@ impl Episode {
         &mut self.sim
     }
 
+    /// The outputs of the info row and the climb rate of the observation from the model's
+    /// derivative at the current state.
+    fn set_outputs(&mut self, d: &EndDerivatives) {
+        self.outputs = d.outputs;
+        self.h_dot_fps = d.state_dot[idx::ALT];
+    }
+
     /// Evaluate the model once at the current state: the outputs of the info row and the
     /// climb rate of the observation.
     fn refresh(&mut self) {
         match self.sim.derivatives() {
-            Ok(d) => {
-                self.outputs = d.outputs;
-                self.h_dot_fps = d.state_dot[idx::ALT];
-            }
+            Ok(d) => self.set_outputs(&d),
             // Unreachable in practice (the simulation keeps only states it could evaluate);
             // the observation must stay finite.
             Err(_) => {
@@ -443,6 +448,18 @@ impl Task {
         action: &[f32],
         flown: Option<Result<StepStatus, SimError>>,
     ) -> StepOutcome {
+        self.end_step_with(ep, action, flown, None)
+    }
+
+    /// [`Task::end_step`] with the model's derivative at the new state when the batch
+    /// computed it already (`end`; bit for bit what [`Simulation::derivatives`] gives).
+    pub fn end_step_with(
+        &self,
+        ep: &mut Episode,
+        action: &[f32],
+        flown: Option<Result<StepStatus, SimError>>,
+        end: Option<EndDerivatives>,
+    ) -> StepOutcome {
         let mut reason = match flown {
             Some(Ok(StepStatus::Running)) => Reason::Running,
             Some(Ok(StepStatus::Ended) | Err(SimError::Ended { .. })) => Reason::Crash,
@@ -498,7 +515,10 @@ impl Task {
         def.track(&x, &mut ep.goal);
         ep.terms = t;
         ep.reason = reason;
-        ep.refresh();
+        match end {
+            Some(d) => ep.set_outputs(&d),
+            None => ep.refresh(),
+        }
         StepOutcome {
             reward: t[..terms.len()].iter().sum(),
             terminated: reason != Reason::Running,

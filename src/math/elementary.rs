@@ -12,7 +12,7 @@
 // rounding to the intended double), so they can be checked against the source.
 #![allow(clippy::excessive_precision, clippy::approx_constant)]
 
-use super::lane::{Lane, Mask};
+use super::lane::{Bits, Lane, Mask};
 
 /// `1.5 · 2^52`: adding and subtracting it rounds a double below 2^51 to an integer
 /// (ties to even), leaving the integer in the low bits of the sum.
@@ -63,9 +63,9 @@ pub fn sin_cos<L: Lane>(x: L) -> (L, L) {
     let y1 = (r - y0) - w;
     let s = kernel_sin(y0, y1);
     let c = kernel_cos(y0, y1);
-    let odd = L::test_bits(quadrant, |b| b & 1 == 1);
-    let sin_neg = L::test_bits(quadrant, |b| b & 2 == 2);
-    let cos_neg = L::test_bits(quadrant, |b| (b.wrapping_add(1)) & 2 == 2);
+    let odd = L::any_bits(quadrant, 1);
+    let sin_neg = L::any_bits(quadrant, 2);
+    let cos_neg = L::any_bits(quadrant.add(1), 2);
     let (sin, cos) = (L::select(odd, c, s), L::select(odd, s, c));
     (L::select(sin_neg, -sin, sin), L::select(cos_neg, -cos, cos))
 }
@@ -145,7 +145,7 @@ pub fn exp<L: Lane>(x: L) -> L {
     let c = r - rr * (rr * (rr * (rr * (rr * P5 + P4) + P3) + P2) + P1);
     let y = (r * c / (-c + 2.0) - lo + hi) + 1.0;
     // 2^k from its exponent field (k + 1023 in 1 ..= 2046 after the clamp).
-    let scale = L::from_bits(L::map_bits(kbits, |b| b.wrapping_add(1023) << 52));
+    let scale = L::from_bits(kbits.add(1023).shl(52));
     L::select(nan, L::splat(f64::NAN), y * scale)
 }
 
@@ -167,14 +167,16 @@ const TWO_52: f64 = 4_503_599_627_370_496.0;
 pub fn ln<L: Lane>(x: L) -> L {
     // x = 2^k (1 + f) with √2/2 < 1 + f < √2: shift the mantissa so that the exponent field
     // rounds at √2, as fdlibm does on the high word.
-    let bits = L::map_bits(x.to_bits(), |b| {
-        b.wrapping_add((0x3ff0_0000u64 - 0x3fe6_a09e) << 32)
-    });
-    let e = L::map_bits(bits, |b| 0x4330_0000_0000_0000 | (b >> 52));
+    let bits = x.to_bits().add((0x3ff0_0000u64 - 0x3fe6_a09e) << 32);
+    let e = bits.shr(52).or(0x4330_0000_0000_0000);
     let k = L::from_bits(e) - (TWO_52 + 1023.0);
-    let m = L::from_bits(L::map_bits(bits, |b| {
-        ((((b >> 32) & 0x000f_ffff) + 0x3fe6_a09e) << 32) | (b & 0xffff_ffff)
-    }));
+    let m = L::from_bits(
+        bits.shr(32)
+            .and(0x000f_ffff)
+            .add(0x3fe6_a09e)
+            .shl(32)
+            .or_bits(bits.and(0xffff_ffff)),
+    );
     let f = m - 1.0;
     let hfsq = f * f * 0.5;
     let s = f / (f + 2.0);

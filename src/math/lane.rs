@@ -105,6 +105,94 @@ impl<const N: usize> Mask for MaskN<N> {
     }
 }
 
+/// Lane-wise raw IEEE-754 bits (`u64` for `f64`), with the integer operations the elementary
+/// functions take apart and build doubles with. Shifts are by `0 ..= 63`; additions wrap.
+pub trait Bits: Copy {
+    /// `self + k` in every lane (wrapping).
+    fn add(self, k: u64) -> Self;
+    /// `self & k` in every lane.
+    fn and(self, k: u64) -> Self;
+    /// `self | k` in every lane.
+    fn or(self, k: u64) -> Self;
+    /// `self | o`, lane by lane.
+    fn or_bits(self, o: Self) -> Self;
+    /// `self << s` in every lane.
+    fn shl(self, s: u32) -> Self;
+    /// `self >> s` (logical) in every lane.
+    fn shr(self, s: u32) -> Self;
+}
+
+impl Bits for u64 {
+    #[inline(always)]
+    fn add(self, k: u64) -> u64 {
+        self.wrapping_add(k)
+    }
+    #[inline(always)]
+    fn and(self, k: u64) -> u64 {
+        self & k
+    }
+    #[inline(always)]
+    fn or(self, k: u64) -> u64 {
+        self | k
+    }
+    #[inline(always)]
+    fn or_bits(self, o: u64) -> u64 {
+        self | o
+    }
+    #[inline(always)]
+    fn shl(self, s: u32) -> u64 {
+        self << s
+    }
+    #[inline(always)]
+    fn shr(self, s: u32) -> u64 {
+        self >> s
+    }
+}
+
+/// Lane-wise bits of a [`Lanes`] block.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct BitsN<const N: usize>(pub [u64; N]);
+
+impl<const N: usize> BitsN<N> {
+    #[inline(always)]
+    fn map(mut self, f: impl Fn(u64) -> u64) -> Self {
+        for v in &mut self.0 {
+            *v = f(*v);
+        }
+        self
+    }
+}
+
+impl<const N: usize> Bits for BitsN<N> {
+    #[inline(always)]
+    fn add(self, k: u64) -> Self {
+        self.map(|v| v.wrapping_add(k))
+    }
+    #[inline(always)]
+    fn and(self, k: u64) -> Self {
+        self.map(|v| v & k)
+    }
+    #[inline(always)]
+    fn or(self, k: u64) -> Self {
+        self.map(|v| v | k)
+    }
+    #[inline(always)]
+    fn or_bits(mut self, o: Self) -> Self {
+        for i in 0..N {
+            self.0[i] |= o.0[i];
+        }
+        self
+    }
+    #[inline(always)]
+    fn shl(self, s: u32) -> Self {
+        self.map(|v| v << s)
+    }
+    #[inline(always)]
+    fn shr(self, s: u32) -> Self {
+        self.map(|v| v >> s)
+    }
+}
+
 /// Per-lane indices into a table (`usize` for `f64`).
 pub trait Index:
     Copy
@@ -181,7 +269,7 @@ pub trait Lane:
     /// Lane-wise table indices.
     type Index: Index;
     /// Lane-wise raw IEEE-754 bits.
-    type Bits: Copy;
+    type Bits: Bits;
 
     /// `v` in every lane.
     fn splat(v: f64) -> Self;
@@ -220,10 +308,8 @@ pub trait Lane:
     fn to_bits(self) -> Self::Bits;
     /// From raw bits.
     fn from_bits(b: Self::Bits) -> Self;
-    /// Lane-wise map of the raw bits.
-    fn map_bits(b: Self::Bits, f: impl Fn(u64) -> u64) -> Self::Bits;
-    /// Lane-wise test of the raw bits.
-    fn test_bits(b: Self::Bits, f: impl Fn(u64) -> bool) -> Self::Mask;
+    /// The lanes where `b & k` is not 0 (`k` below 2^32).
+    fn any_bits(b: Self::Bits, k: u64) -> Self::Mask;
 
     /// Segment index `i` of a located axis position: `s` (the position in segments, from the
     /// first breakpoint) truncated and clamped to `0 ..= last` (NaN → 0).
@@ -324,12 +410,8 @@ impl Lane for f64 {
         f64::from_bits(b)
     }
     #[inline(always)]
-    fn map_bits(b: u64, f: impl Fn(u64) -> u64) -> u64 {
-        f(b)
-    }
-    #[inline(always)]
-    fn test_bits(b: u64, f: impl Fn(u64) -> bool) -> bool {
-        f(b)
+    fn any_bits(b: u64, k: u64) -> bool {
+        b & k != 0
     }
     #[inline(always)]
     fn segment(s: f64, last: usize) -> usize {
@@ -425,7 +507,7 @@ impl<const N: usize> Lane for Lanes<N> {
     const LANES: usize = N;
     type Mask = MaskN<N>;
     type Index = IndexN<N>;
-    type Bits = [u64; N];
+    type Bits = BitsN<N>;
 
     #[inline(always)]
     fn splat(v: f64) -> Self {
@@ -504,33 +586,26 @@ impl<const N: usize> Lane for Lanes<N> {
         Lanes(r)
     }
     #[inline(always)]
-    fn to_bits(self) -> [u64; N] {
+    fn to_bits(self) -> BitsN<N> {
         let mut b = [0u64; N];
         for i in 0..N {
             b[i] = self.0[i].to_bits();
         }
-        b
+        BitsN(b)
     }
     #[inline(always)]
-    fn from_bits(b: [u64; N]) -> Self {
+    fn from_bits(b: BitsN<N>) -> Self {
         let mut r = [0.0; N];
         for i in 0..N {
-            r[i] = f64::from_bits(b[i]);
+            r[i] = f64::from_bits(b.0[i]);
         }
         Lanes(r)
     }
     #[inline(always)]
-    fn map_bits(mut b: [u64; N], f: impl Fn(u64) -> u64) -> [u64; N] {
-        for v in &mut b {
-            *v = f(*v);
-        }
-        b
-    }
-    #[inline(always)]
-    fn test_bits(b: [u64; N], f: impl Fn(u64) -> bool) -> MaskN<N> {
+    fn any_bits(b: BitsN<N>, k: u64) -> MaskN<N> {
         let mut m = [false; N];
         for i in 0..N {
-            m[i] = f(b[i]);
+            m[i] = b.0[i] & k != 0;
         }
         MaskN(m)
     }

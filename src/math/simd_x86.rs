@@ -19,16 +19,137 @@
 use core::arch::x86_64::*;
 use core::ops::{Add, Div, Mul, Neg, Sub};
 
-use super::lane::{IndexN, Lane, Mask};
+use super::lane::{Bits, Index, IndexN, Lane, Mask};
 
-/// Per-lane scalar map of the raw bits (the elementary functions' exponent manipulation).
-#[inline(always)]
-fn map_u64<const N: usize>(mut b: [u64; N], f: impl Fn(u64) -> u64) -> [u64; N] {
-    for v in &mut b {
-        *v = f(*v);
-    }
-    b
+/// Table indices of a register type as 32-bit integers (tables are far smaller than 2^31),
+/// from its integer intrinsics, for the hardware gathers of AVX2 and AVX-512.
+macro_rules! index {
+    ($(#[$doc:meta])* $i:ident($reg:ty, $n:literal): $set1:ident, $add:ident, $mul:ident,
+     $storeu:ident, $loadu:ident) => {
+        $(#[$doc])*
+        #[derive(Clone, Copy, Debug)]
+        pub struct $i($reg);
+
+        impl $i {
+            #[inline(always)]
+            fn from_array(k: [usize; $n]) -> $i {
+                let mut a = [0i32; $n];
+                for l in 0..$n {
+                    a[l] = k[l] as i32;
+                }
+                // SAFETY: see the module documentation; `a` holds `$n` i32.
+                $i(unsafe { $loadu(a.as_ptr().cast()) })
+            }
+            #[inline(always)]
+            fn to_array(self) -> [i32; $n] {
+                let mut a = [0i32; $n];
+                // SAFETY: see the module documentation; `a` holds `$n` i32.
+                unsafe { $storeu(a.as_mut_ptr().cast(), self.0) };
+                a
+            }
+        }
+        impl PartialEq for $i {
+            fn eq(&self, o: &$i) -> bool {
+                self.to_array() == o.to_array()
+            }
+        }
+        impl Add<usize> for $i {
+            type Output = $i;
+            #[inline(always)]
+            fn add(self, k: usize) -> $i {
+                // SAFETY: see the module documentation.
+                $i(unsafe { $add(self.0, $set1(k as i32)) })
+            }
+        }
+        impl Add for $i {
+            type Output = $i;
+            #[inline(always)]
+            fn add(self, o: $i) -> $i {
+                // SAFETY: see the module documentation.
+                $i(unsafe { $add(self.0, o.0) })
+            }
+        }
+        impl Mul<usize> for $i {
+            type Output = $i;
+            #[inline(always)]
+            fn mul(self, k: usize) -> $i {
+                // SAFETY: see the module documentation.
+                $i(unsafe { $mul(self.0, $set1(k as i32)) })
+            }
+        }
+        impl Index for $i {}
+    };
 }
+
+index!(
+    /// The table indices of an [`F64x4`]'s lanes.
+    I4(__m128i, 4): _mm_set1_epi32, _mm_add_epi32, _mm_mullo_epi32, _mm_storeu_si128,
+    _mm_loadu_si128
+);
+index!(
+    /// The table indices of an [`F64x8`]'s lanes.
+    I8(__m256i, 8): _mm256_set1_epi32, _mm256_add_epi32, _mm256_mullo_epi32,
+    _mm256_storeu_si256, _mm256_loadu_si256
+);
+
+/// [`Bits`] of a register type from its 64-bit integer intrinsics.
+macro_rules! bits {
+    ($(#[$doc:meta])* $b:ident($reg:ty): $set1:ident, $add:ident, $and:ident, $or:ident, $sll:ident,
+     $srl:ident) => {
+        $(#[$doc])*
+        #[derive(Clone, Copy, Debug)]
+        pub struct $b($reg);
+
+        impl Bits for $b {
+            #[inline(always)]
+            fn add(self, k: u64) -> $b {
+                // SAFETY: see the module documentation.
+                $b(unsafe { $add(self.0, $set1(k as i64)) })
+            }
+            #[inline(always)]
+            fn and(self, k: u64) -> $b {
+                // SAFETY: see the module documentation.
+                $b(unsafe { $and(self.0, $set1(k as i64)) })
+            }
+            #[inline(always)]
+            fn or(self, k: u64) -> $b {
+                // SAFETY: see the module documentation.
+                $b(unsafe { $or(self.0, $set1(k as i64)) })
+            }
+            #[inline(always)]
+            fn or_bits(self, o: $b) -> $b {
+                // SAFETY: see the module documentation.
+                $b(unsafe { $or(self.0, o.0) })
+            }
+            #[inline(always)]
+            fn shl(self, s: u32) -> $b {
+                // SAFETY: see the module documentation.
+                $b(unsafe { $sll(self.0, _mm_cvtsi32_si128(s as i32)) })
+            }
+            #[inline(always)]
+            fn shr(self, s: u32) -> $b {
+                // SAFETY: see the module documentation.
+                $b(unsafe { $srl(self.0, _mm_cvtsi32_si128(s as i32)) })
+            }
+        }
+    };
+}
+
+bits!(
+    /// The bits of an [`F64x2`].
+    B2(__m128i): _mm_set1_epi64x, _mm_add_epi64, _mm_and_si128, _mm_or_si128, _mm_sll_epi64,
+    _mm_srl_epi64
+);
+bits!(
+    /// The bits of an [`F64x4`].
+    B4(__m256i): _mm256_set1_epi64x, _mm256_add_epi64, _mm256_and_si256, _mm256_or_si256,
+    _mm256_sll_epi64, _mm256_srl_epi64
+);
+bits!(
+    /// The bits of an [`F64x8`].
+    B8(__m512i): _mm512_set1_epi64, _mm512_add_epi64, _mm512_and_si512, _mm512_or_si512,
+    _mm512_sll_epi64, _mm512_srl_epi64
+);
 
 /// The segment index of every lane (scalar per lane: no packed f64 → u64 conversion below
 /// AVX-512).
@@ -93,23 +214,6 @@ macro_rules! common {
         }
         impl $t {
             #[inline(always)]
-            fn to_bits_array(self) -> [u64; $n] {
-                let a = self.to_array();
-                let mut b = [0u64; $n];
-                for i in 0..$n {
-                    b[i] = a[i].to_bits();
-                }
-                b
-            }
-            #[inline(always)]
-            fn from_bits_array(b: [u64; $n]) -> $t {
-                let mut a = [0.0; $n];
-                for i in 0..$n {
-                    a[i] = f64::from_bits(b[i]);
-                }
-                $t::from_array(a)
-            }
-            #[inline(always)]
             fn splat_(v: f64) -> $t {
                 // SAFETY: see the module documentation.
                 $t(unsafe { $splat(v) })
@@ -143,8 +247,7 @@ macro_rules! common {
 macro_rules! lane_common {
     ($t:ident, $n:literal) => {
         const LANES: usize = $n;
-        type Index = IndexN<$n>;
-        type Bits = [u64; $n];
+
         #[inline(always)]
         fn splat(v: f64) -> $t {
             $t::splat_(v)
@@ -186,39 +289,6 @@ macro_rules! lane_common {
         #[inline(always)]
         fn max(self, o: $t) -> $t {
             self.max_(o)
-        }
-        #[inline(always)]
-        fn to_bits(self) -> [u64; $n] {
-            self.to_bits_array()
-        }
-        #[inline(always)]
-        fn from_bits(b: [u64; $n]) -> $t {
-            $t::from_bits_array(b)
-        }
-        #[inline(always)]
-        fn map_bits(b: [u64; $n], f: impl Fn(u64) -> u64) -> [u64; $n] {
-            map_u64(b, f)
-        }
-        #[inline(always)]
-        fn segment(s: $t, last: usize) -> IndexN<$n> {
-            segments(s.to_array(), last)
-        }
-        #[inline(always)]
-        fn index_with(self, f: impl Fn(f64) -> usize) -> IndexN<$n> {
-            let a = self.to_array();
-            let mut k = [0usize; $n];
-            for i in 0..$n {
-                k[i] = f(a[i]);
-            }
-            IndexN(k)
-        }
-        #[inline(always)]
-        fn gather(values: &[f64], i: IndexN<$n>) -> $t {
-            let mut a = [0.0; $n];
-            for l in 0..$n {
-                a[l] = values[i.0[l]];
-            }
-            $t::from_array(a)
         }
     };
 }
@@ -283,7 +353,30 @@ common!(
 
 impl Lane for F64x2 {
     type Mask = M2;
+    type Index = IndexN<2>;
     lane_common!(F64x2, 2);
+    #[inline(always)]
+    fn segment(s: F64x2, last: usize) -> IndexN<2> {
+        segments(s.to_array(), last)
+    }
+    #[inline(always)]
+    fn index_with(self, f: impl Fn(f64) -> usize) -> IndexN<2> {
+        let a = self.to_array();
+        let mut k = [0usize; 2];
+        for i in 0..2 {
+            k[i] = f(a[i]);
+        }
+        IndexN(k)
+    }
+    #[inline(always)]
+    fn gather(values: &[f64], i: IndexN<2>) -> F64x2 {
+        let mut a = [0.0; 2];
+        for l in 0..2 {
+            a[l] = values[i.0[l]];
+        }
+        F64x2::from_array(a)
+    }
+
     #[inline(always)]
     fn lt(self, o: F64x2) -> M2 {
         // SAFETY: SSE2 is part of x86-64.
@@ -316,10 +409,30 @@ impl Lane for F64x2 {
         // SAFETY: as above.
         F64x2(unsafe { _mm_or_pd(_mm_and_pd(m.0, a.0), _mm_andnot_pd(m.0, b.0)) })
     }
+    type Bits = B2;
     #[inline(always)]
-    fn test_bits(b: [u64; 2], f: impl Fn(u64) -> bool) -> M2 {
-        let m = [b[0], b[1]].map(|v| if f(v) { u64::MAX } else { 0 });
-        M2(F64x2::from_bits_array(m).0)
+    fn to_bits(self) -> B2 {
+        // SAFETY: SSE2 is part of x86-64.
+        B2(unsafe { _mm_castpd_si128(self.0) })
+    }
+    #[inline(always)]
+    fn from_bits(b: B2) -> F64x2 {
+        // SAFETY: as above.
+        F64x2(unsafe { _mm_castsi128_pd(b.0) })
+    }
+    #[inline(always)]
+    fn any_bits(b: B2, k: u64) -> M2 {
+        // k < 2^32: the low 32-bit half of each lane decides; spread its "is zero" over the
+        // lane, then negate.
+        // SAFETY: as above.
+        unsafe {
+            let z = _mm_cmpeq_epi32(
+                _mm_and_si128(b.0, _mm_set1_epi64x(k as i64)),
+                _mm_setzero_si128(),
+            );
+            let z = _mm_shuffle_epi32::<0b10_10_00_00>(z);
+            M2(_mm_castsi128_pd(z)).not()
+        }
     }
 }
 
@@ -390,7 +503,34 @@ fn cmp4<const P: i32>(a: F64x4, b: F64x4) -> M4 {
 
 impl Lane for F64x4 {
     type Mask = M4;
+    type Index = I4;
     lane_common!(F64x4, 4);
+    #[inline(always)]
+    fn segment(s: F64x4, last: usize) -> I4 {
+        // Truncate, clamp to the last segment, 0 below the first breakpoint and for NaN —
+        // the scalar rule ([`Lane::segment`]) — then convert the small integers exactly.
+        // SAFETY: see the module documentation.
+        unsafe {
+            let t = _mm256_round_pd::<{ _MM_FROUND_TO_ZERO | _MM_FROUND_NO_EXC }>(s.0);
+            let c = _mm256_min_pd(t, _mm256_set1_pd(last as f64));
+            let c = F64x4::select(s.gt(F64x4::splat_(0.0)), F64x4(c), F64x4::splat_(0.0));
+            I4(_mm256_cvttpd_epi32(c.0))
+        }
+    }
+    #[inline(always)]
+    fn index_with(self, f: impl Fn(f64) -> usize) -> I4 {
+        let a = self.to_array();
+        I4::from_array([f(a[0]), f(a[1]), f(a[2]), f(a[3])])
+    }
+    #[inline(always)]
+    fn gather(values: &[f64], i: I4) -> F64x4 {
+        // SAFETY: see the module documentation; the indices are clamped into `values`.
+        unsafe {
+            let top = _mm_set1_epi32(values.len() as i32 - 1);
+            let k = _mm_max_epi32(_mm_min_epi32(i.0, top), _mm_setzero_si128());
+            F64x4(_mm256_i32gather_pd::<8>(values.as_ptr(), k))
+        }
+    }
     #[inline(always)]
     fn lt(self, o: F64x4) -> M4 {
         cmp4::<_CMP_LT_OQ>(self, o)
@@ -416,10 +556,28 @@ impl Lane for F64x4 {
         // SAFETY: see the module documentation.
         F64x4(unsafe { _mm256_blendv_pd(b.0, a.0, m.0) })
     }
+    type Bits = B4;
     #[inline(always)]
-    fn test_bits(b: [u64; 4], f: impl Fn(u64) -> bool) -> M4 {
-        let m = b.map(|v| if f(v) { u64::MAX } else { 0 });
-        M4(F64x4::from_bits_array(m).0)
+    fn to_bits(self) -> B4 {
+        // SAFETY: see the module documentation.
+        B4(unsafe { _mm256_castpd_si256(self.0) })
+    }
+    #[inline(always)]
+    fn from_bits(b: B4) -> F64x4 {
+        // SAFETY: see the module documentation.
+        F64x4(unsafe { _mm256_castsi256_pd(b.0) })
+    }
+    #[inline(always)]
+    fn any_bits(b: B4, k: u64) -> M4 {
+        // SAFETY: see the module documentation.
+        unsafe {
+            let masked = _mm256_and_si256(b.0, _mm256_set1_epi64x(k as i64));
+            M4(_mm256_castsi256_pd(_mm256_cmpeq_epi64(
+                masked,
+                _mm256_setzero_si256(),
+            )))
+            .not()
+        }
     }
 }
 
@@ -484,7 +642,37 @@ fn cmp8<const P: i32>(a: F64x8, b: F64x8) -> M8 {
 
 impl Lane for F64x8 {
     type Mask = M8;
+    type Index = I8;
     lane_common!(F64x8, 8);
+    #[inline(always)]
+    fn segment(s: F64x8, last: usize) -> I8 {
+        // As for F64x4: truncate, clamp, 0 below and for NaN, convert exactly.
+        // SAFETY: see the module documentation.
+        unsafe {
+            let t = _mm512_roundscale_pd::<{ _MM_FROUND_TO_ZERO | _MM_FROUND_NO_EXC }>(s.0);
+            let c = _mm512_min_pd(t, _mm512_set1_pd(last as f64));
+            let c = F64x8::select(s.gt(F64x8::splat_(0.0)), F64x8(c), F64x8::splat_(0.0));
+            I8(_mm512_cvttpd_epi32(c.0))
+        }
+    }
+    #[inline(always)]
+    fn index_with(self, f: impl Fn(f64) -> usize) -> I8 {
+        let a = self.to_array();
+        let mut k = [0usize; 8];
+        for i in 0..8 {
+            k[i] = f(a[i]);
+        }
+        I8::from_array(k)
+    }
+    #[inline(always)]
+    fn gather(values: &[f64], i: I8) -> F64x8 {
+        // SAFETY: see the module documentation; the indices are clamped into `values`.
+        unsafe {
+            let top = _mm256_set1_epi32(values.len() as i32 - 1);
+            let k = _mm256_max_epi32(_mm256_min_epi32(i.0, top), _mm256_setzero_si256());
+            F64x8(_mm512_i32gather_pd::<8>(k, values.as_ptr()))
+        }
+    }
     #[inline(always)]
     fn lt(self, o: F64x8) -> M8 {
         cmp8::<_CMP_LT_OQ>(self, o)
@@ -510,12 +698,20 @@ impl Lane for F64x8 {
         // SAFETY: see the module documentation.
         F64x8(unsafe { _mm512_mask_blend_pd(m.0, b.0, a.0) })
     }
+    type Bits = B8;
     #[inline(always)]
-    fn test_bits(b: [u64; 8], f: impl Fn(u64) -> bool) -> M8 {
-        let mut m = 0u8;
-        for (i, v) in b.iter().enumerate() {
-            m |= u8::from(f(*v)) << i;
-        }
-        M8(m)
+    fn to_bits(self) -> B8 {
+        // SAFETY: see the module documentation.
+        B8(unsafe { _mm512_castpd_si512(self.0) })
+    }
+    #[inline(always)]
+    fn from_bits(b: B8) -> F64x8 {
+        // SAFETY: see the module documentation.
+        F64x8(unsafe { _mm512_castsi512_pd(b.0) })
+    }
+    #[inline(always)]
+    fn any_bits(b: B8, k: u64) -> M8 {
+        // SAFETY: see the module documentation.
+        M8(unsafe { _mm512_test_epi64_mask(b.0, _mm512_set1_epi64(k as i64)) })
     }
 }

@@ -10,6 +10,7 @@ use crate::aircraft::f16_model::F16;
 use crate::error::SimError;
 use crate::math::cpu::SimdLevel;
 use crate::math::lane::{Lane, Mask};
+use crate::model::aircraft::Derivatives;
 use crate::sim::integrators::{rk4_lanes, Integrator, LaneRhs};
 use crate::sim::simulation::{Simulation, StepStatus};
 
@@ -20,22 +21,33 @@ pub const BLOCK: usize = 8;
 /// One block's numbers, structure of arrays (`[quantity][lane]`).
 struct Block {
     x: [[f64; BLOCK]; 13],
+    /// The derivative and outputs at the step's end (state and surfaces), per lane.
+    end_xd: [[f64; BLOCK]; 13],
+    end_y: [[f64; BLOCK]; 6],
+    /// The lanes whose end derivative is defined.
+    end_ok: [bool; BLOCK],
     xcg: [f64; BLOCK],
     wind: [[f64; BLOCK]; 3],
     /// The surfaces at each stage time of the step (`2 n + 1` of them: each sub-step's
-    /// start and midpoint, then the end), `[time][channel][lane]`.
+    /// start and midpoint, then the end), then those committed at the step's end (`dt`,
+    /// which `n h` may miss by an ulp), `[time][channel][lane]`.
     surfaces: Vec<[[f64; BLOCK]; 4]>,
 }
 
+/// The derivative and outputs of a flight at the end of its step.
+pub type EndDerivatives = Derivatives<[f64; 13], [f64; 6]>;
+
 /// Step every simulation by `dt_s` — the same results as calling [`Simulation::step`] on
-/// each, bit for bit — calling `done(i, result)` for `sims[i]`. Calm-air RK4 flights run in
-/// blocks at `level` (capped at what the CPU supports), grouped by their sub-steps and
-/// aircraft data; the rest take their own step. Returns how many were stepped in lanes.
+/// each, bit for bit — calling `done(i, result, end)` for `sims[i]`, where `end` is
+/// [`Simulation::derivatives`] after the step when the lanes computed it (a flight that took
+/// its own step gets `None`). Calm-air RK4 flights run in blocks at `level` (capped at what
+/// the CPU supports), grouped by their sub-steps and aircraft data; the rest take their own
+/// step. Returns how many were stepped in lanes.
 pub fn step_all(
     sims: &mut [&mut Simulation<F16>],
     dt_s: f64,
     level: SimdLevel,
-    mut done: impl FnMut(usize, Result<StepStatus, SimError>),
+    mut done: impl FnMut(usize, Result<StepStatus, SimError>, Option<EndDerivatives>),
 ) -> usize {
     let level = supported(level);
     let mut waiting: Vec<usize> = Vec::with_capacity(sims.len());
@@ -43,7 +55,7 @@ pub fn step_all(
         if lane_ready(sim, dt_s) {
             waiting.push(i);
         } else {
-            done(i, sim.step(dt_s));
+            done(i, sim.step(dt_s), None);
         }
     }
     let mut in_lane_steps = 0;
@@ -64,7 +76,7 @@ pub fn step_all(
         });
         let (n, h) = sub;
         let b = block.get_or_insert_with(|| Block::new(n));
-        b.surfaces.resize(2 * n as usize + 1, [[0.0; BLOCK]; 4]);
+        b.surfaces.resize(2 * n as usize + 2, [[0.0; BLOCK]; 4]);
         let ac = sims[first].aircraft().clone();
         for rows in group.chunks(BLOCK) {
             in_lane_steps += step_block(sims, rows, b, &ac, dt_s, (n, h), level, &mut done);
@@ -77,9 +89,12 @@ impl Block {
     fn new(n: u64) -> Block {
         Block {
             x: [[0.0; BLOCK]; 13],
+            end_xd: [[0.0; BLOCK]; 13],
+            end_y: [[0.0; BLOCK]; 6],
+            end_ok: [false; BLOCK],
             xcg: [0.0; BLOCK],
             wind: [[0.0; BLOCK]; 3],
-            surfaces: vec![[[0.0; BLOCK]; 4]; 2 * n as usize + 1],
+            surfaces: vec![[[0.0; BLOCK]; 4]; 2 * n as usize + 2],
         }
     }
 }
@@ -95,11 +110,11 @@ fn step_block(
     dt_s: f64,
     (n, h): (u64, f64),
     level: SimdLevel,
-    done: &mut impl FnMut(usize, Result<StepStatus, SimError>),
+    done: &mut impl FnMut(usize, Result<StepStatus, SimError>, Option<EndDerivatives>),
 ) -> usize {
     if rows.len() == 1 {
         // One flight gains nothing from the lanes: its own step is the same arithmetic.
-        done(rows[0], sims[rows[0]].step(dt_s));
+        done(rows[0], sims[rows[0]].step(dt_s), None);
         return 0;
     }
     // A short block repeats its first row in the spare lanes (their results unused).
@@ -109,21 +124,26 @@ fn step_block(
         } else {
             rows[0]
         };
-        load_lane(block, lane, sims[row], h);
+        load_lane(block, lane, sims[row], h, dt_s);
     }
     let ok = integrate(level, ac, block, n, h);
     let mut committed = 0;
     for (lane, &i) in rows.iter().enumerate() {
         let sim = &mut *sims[i];
         if !ok[lane] {
-            done(i, sim.step(dt_s));
+            done(i, sim.step(dt_s), None);
             continue;
         }
         let t_s = sim.time_s();
         let state: [f64; 13] = core::array::from_fn(|k| block.x[k][lane]);
         let end_surfaces =
             (!sim.actuators().is_empty()).then(|| sim.surfaces_after(sim.surfaces(), dt_s));
-        done(i, Ok(sim.finish_step(t_s, dt_s, state, end_surfaces)));
+        let status = sim.finish_step(t_s, dt_s, state, end_surfaces);
+        let end = block.end_ok[lane].then(|| Derivatives {
+            state_dot: core::array::from_fn(|k| block.end_xd[k][lane]),
+            outputs: core::array::from_fn(|k| block.end_y[k][lane]),
+        });
+        done(i, Ok(status), end);
         committed += 1;
     }
     committed
@@ -139,7 +159,7 @@ fn lane_ready(sim: &Simulation<F16>, dt_s: f64) -> bool {
 
 /// Copy one simulation into lane `lane` of the block, with its surfaces at every stage time
 /// (the times [`Simulation::step`] evaluates them at).
-fn load_lane(b: &mut Block, lane: usize, sim: &Simulation<F16>, h: f64) {
+fn load_lane(b: &mut Block, lane: usize, sim: &Simulation<F16>, h: f64, dt_s: f64) {
     for (k, v) in sim.state().iter().enumerate() {
         b.x[k][lane] = *v;
     }
@@ -150,11 +170,19 @@ fn load_lane(b: &mut Block, lane: usize, sim: &Simulation<F16>, h: f64) {
     }
     let start = *sim.surfaces();
     let direct = sim.actuators().is_empty();
+    let last = b.surfaces.len() - 1;
     for (j, s) in b.surfaces.iter_mut().enumerate() {
         // Stage j of sub-step k = j / 2: its start (k h), midpoint (k h + h/2), or the
-        // step's end ((k + 1) h, as the next sub-step's start).
+        // step's end ((k + 1) h, as the next sub-step's start); the last row is the end as
+        // committed (dt).
         let k = (j / 2) as f64;
-        let tau = if j % 2 == 0 { k * h } else { k * h + 0.5 * h };
+        let tau = if j == last {
+            dt_s
+        } else if j % 2 == 0 {
+            k * h
+        } else {
+            k * h + 0.5 * h
+        };
         let u = if direct {
             start
         } else {
@@ -314,6 +342,13 @@ fn integrate_lanes<L: Lane>(ac: &F16, b: &mut Block, n: u64, h: f64) -> [bool; B
         }
         put_groups(&mut b.x, g, &x);
         rhs.valid.write(&mut ok[g * L::LANES..]);
+        // The derivative at the step's end, for the caller's outputs: what
+        // `Simulation::derivatives` gives after the commit.
+        let u: [L; 4] = groups(&b.surfaces[b.surfaces.len() - 1], g);
+        let (d, y, m) = ac.derivatives_lanes(&x, &u, &rhs.p);
+        put_groups(&mut b.end_xd, g, &d);
+        put_groups(&mut b.end_y, g, &y);
+        m.write(&mut b.end_ok[g * L::LANES..]);
     }
     ok
 }
