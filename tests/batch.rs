@@ -182,6 +182,10 @@ fn every_level_flies_each_aircraft_exactly_as_its_own_step() {
             in_lanes > (n - 3) * steps * 9 / 10,
             "{in_lanes} steps in lanes"
         );
+        assert_eq!(
+            with_end, in_lanes,
+            "every lane step reports its end derivative"
+        );
         ran.push(level);
     }
     assert!(ran.contains(&SimdLevel::Baseline));
