@@ -122,7 +122,7 @@ pytest: demo $(VENV)/.acsim-wheel
 	$(PY) -m mypy.stubtest acsim._core
 
 bench: fmu build venv $(VENV)/.acsim-wheel
-	$(CARGO) bench --bench core --bench analysis --bench earth
+	$(CARGO) bench --bench core --bench analysis --bench earth --bench batch
 	$(CARGO) bench --features rerun --bench recording
 	$(CARGO) bench -p acsim-fmu --bench do_step
 	$(PY) fmu/bench_fmpy.py --fmu $(FMU) --acsim $(BIN)

@@ -1,7 +1,8 @@
 //! The lane kernel (issue 17): per-aircraft cost of the F-16 derivative and of one RK4 step
 //! (100 Hz, one sub-step, no actuators) in the batch at 1, 8 and 1024 aircraft for every
-//! SIMD level this CPU has, against the scalar path (`Aircraft::derivatives`,
-//! `Simulation::step`) measured in the same run.
+//! SIMD level this CPU has, against the scalar path (`Aircraft::derivatives`;
+//! `Simulation::step` + `Simulation::derivatives`, since a batch step also returns the
+//! derivative at the step's end) measured in the same run.
 //!
 //! Targets (2-core AVX-512 reference machine): batch RK4 ≤ 200 ns per aircraft on one thread;
 //! scalar derivative ≤ 127 ns and RK4 ≤ 520 ns.
@@ -121,15 +122,18 @@ fn ratios() {
     });
     let mut sim = fleet(1).remove(0);
     let snapshot = sim.clone();
+    // The batch step also hands back the derivative at the step's end (what the env needs
+    // for its outputs), so the scalar baseline is the step plus that derivative.
     let step = median_ns(31, 2_000, || {
         black_box(sim.step(0.01).unwrap());
+        black_box(sim.derivatives().unwrap());
         if sim.time_s() > 10.0 {
             sim = snapshot.clone();
         }
     });
     println!("\nratios (same run; per aircraft):");
     println!("  scalar derivative {deriv:8.1} ns (target <= 127 ns)");
-    println!("  scalar RK4 step   {step:8.1} ns (target <= 520 ns)");
+    println!("  scalar RK4 step + end derivative {step:8.1} ns (step target <= 520 ns)");
     println!(
         "  {:>9} {:>6} {:>12} {:>10} {:>12} {:>10}",
         "level", "N", "deriv ns", "vs scalar", "RK4 ns", "vs scalar"

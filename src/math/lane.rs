@@ -19,7 +19,6 @@ use core::ops::{Add, Div, Mul, Neg, Sub};
 /// both only when its lanes disagree). A macro, not a function taking closures: closures the
 /// optimizer leaves out of line would be compiled without the dispatch clone's vector
 /// instructions ([`crate::math::cpu`]).
-#[macro_export]
 macro_rules! pick {
     ($m:expr, $a:expr, $b:expr) => {{
         let m = $m;
@@ -32,6 +31,7 @@ macro_rules! pick {
         }
     }};
 }
+pub(crate) use pick;
 
 /// A lane-wise truth value: `bool` for `f64`, one `bool` per lane for [`Lanes`].
 pub trait Mask: Copy {

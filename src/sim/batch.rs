@@ -418,6 +418,11 @@ pub fn derivatives_all(
     let (mut xd, mut y) = ([[0.0; BLOCK]; 13], [[0.0; BLOCK]; 6]);
     for start in (0..x.len()).step_by(BLOCK) {
         let rows = start..(start + BLOCK).min(x.len());
+        if rows.len() == 1 {
+            // One row gains nothing from the lanes: the scalar is the same arithmetic.
+            out[start] = scalar(start)?;
+            continue;
+        }
         for lane in 0..BLOCK {
             let i = if start + lane < rows.end {
                 start + lane

@@ -2,6 +2,7 @@
 //! recorded trajectories and control schedules.
 
 pub mod batch;
+pub mod events;
 pub mod integrators;
 pub mod schedule;
 pub mod simulation;

@@ -10,14 +10,13 @@
 //! that fails (model error, non-finite state) returns an error and leaves the simulation as
 //! it was before the step.
 
-use core::fmt;
-
 use crate::earth::air::Gust;
 use crate::earth::turbulence::Dryden;
 use crate::error::{ModelError, SimError, TurbulenceCause};
 use crate::math::vector::StateVector;
 use crate::model::actuator::Actuator;
 use crate::model::aircraft::{Aircraft, Derivatives};
+pub use crate::sim::events::{Event, EventKind};
 use crate::sim::integrators::{
     euler_step_at, rk2_step_at, rk45_integrate_at, rk4_step_at, AdaptiveError, Integrator,
 };
@@ -57,69 +56,6 @@ impl Default for SimConfig {
             max_step_s: 0.01,
             envelope_policy: EnvelopePolicy::Report,
             ground_alt_ft: Some(DEFAULT_GROUND_ALT_FT),
-        }
-    }
-}
-
-/// What happened.
-#[derive(Debug, Clone, PartialEq)]
-#[non_exhaustive]
-pub enum EventKind {
-    /// A variable left its data-envelope range.
-    EnvelopeExit {
-        /// Variable name.
-        name: &'static str,
-        /// Its value.
-        value: f64,
-        /// Range lower limit.
-        min: f64,
-        /// Range upper limit.
-        max: f64,
-    },
-    /// A variable came back inside its range.
-    EnvelopeReentry {
-        /// Variable name.
-        name: &'static str,
-        /// Its value.
-        value: f64,
-    },
-    /// The altitude fell below the ground elevation.
-    GroundContact {
-        /// Altitude at the end of the step, ft.
-        alt_ft: f64,
-    },
-}
-
-/// An event with its time.
-#[derive(Debug, Clone, PartialEq)]
-pub struct Event {
-    /// Simulation time at the end of the step in which it happened, s.
-    pub t_s: f64,
-    /// What happened.
-    pub kind: EventKind,
-}
-
-impl fmt::Display for Event {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        match &self.kind {
-            EventKind::EnvelopeExit {
-                name,
-                value,
-                min,
-                max,
-            } => write!(
-                f,
-                "t = {:.3} s: left the data envelope: {name} = {value:.6} outside [{min:.6}, {max:.6}]",
-                self.t_s
-            ),
-            EventKind::EnvelopeReentry { name, value } => write!(
-                f,
-                "t = {:.3} s: back inside the data envelope: {name} = {value:.6}",
-                self.t_s
-            ),
-            EventKind::GroundContact { alt_ft } => {
-                write!(f, "t = {:.3} s: ground contact (alt_ft = {alt_ft:.3})", self.t_s)
-            }
         }
     }
 }

@@ -163,3 +163,38 @@ def test_vector_check_env_style_contract():
     frames = vec.render()
     assert len(frames) == 2 and frames[0].shape == (200, 400, 3)
     vec.close()
+
+
+LEVELS = ["baseline", "avx2", "avx512"]
+
+
+def test_cpu_features_report_the_detected_and_active_levels():
+    f = acsim.cpu_features()
+    assert f["detected"] in LEVELS and f["active"] in LEVELS
+    assert LEVELS.index(f["active"]) <= LEVELS.index(f["detected"])
+    assert f["lanes"] == {"baseline": 2, "avx2": 4, "avx512": 8}[f["active"]]
+    assert f["flags"]["sse2"] is True
+    # The levels follow the CPU's flags.
+    assert (LEVELS.index(f["detected"]) >= 1) == f["flags"]["avx2"]
+    assert (f["detected"] == "avx512") == all(f["flags"][k] for k in ("avx512f", "avx512dq", "avx512vl"))
+    with pytest.raises(ValueError, match="unknown SIMD level"):
+        gym.make_vec("acsim/F16AltitudeHold-v0", num_envs=2, simd="sse9")
+
+
+@pytest.mark.parametrize("level", LEVELS)
+def test_every_simd_level_equals_sync_vector_env(level):
+    """The lanes at each vector level (issue 17) give SyncVectorEnv's numbers bit for bit, over
+    episodes long enough to end and autoreset, with the servos on and a mix of winds."""
+    detected = acsim.cpu_features()["detected"]
+    if LEVELS.index(level) > LEVELS.index(detected):
+        pytest.skip(f"this CPU lacks {level} (detected: {detected})")
+    env_id, n, steps = "acsim/F16HeadingHold-v0", 19, 120
+    rand = {"wind_ned_fps": [(-30.0, 30.0), (-30.0, 30.0), 0.0]}
+    native = gym.make_vec(env_id, num_envs=n, max_episode_steps=50, simd=level, num_threads=2,
+                          randomize=rand)
+    assert native.simd == level
+    sync = gym.make_vec(env_id, num_envs=n, vectorization_mode="sync", max_episode_steps=50,
+                        randomize=rand)
+    assert_same(native.reset(seed=5), sync.reset(seed=5), "reset")
+    for t, a in enumerate(actions(n, steps, seed=3)):
+        assert_same(native.step(a), sync.step(a), f"{level} step {t}")

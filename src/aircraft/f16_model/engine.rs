@@ -1,12 +1,12 @@
 //! The F-16's F100 engine model (Stevens & Lewis App. A: TGEAR, PDOT, RTAU, THRUST).
 
 use super::data::F16Data;
-use crate::math::lane::Lane;
+use crate::math::lane::{pick, Lane};
 
 /// Throttle gearing: commanded power (%) from throttle position (0..1), function TGEAR.
 #[inline(always)]
 pub fn commanded_power_pct<L: Lane>(throttle: L) -> L {
-    crate::pick!(
+    pick!(
         throttle.le(L::splat(0.77)),
         throttle * 64.94,
         throttle * 217.38 - 117.38
@@ -41,7 +41,7 @@ pub fn power_rate_pct_ps<L: Lane>(power_pct: L, commanded_pct: L) -> L {
         L::select(pow_ab, L::splat(40.0), commanded_pct),
     );
     // In afterburner the lag is 5 /s either way; below it RTAU of the error.
-    let rate = crate::pick!(pow_ab, five, rtau(target - power_pct));
+    let rate = pick!(pow_ab, five, rtau(target - power_pct));
     rate * (target - power_pct)
 }
 
@@ -56,7 +56,7 @@ pub fn thrust_lbf<L: Lane>(data: &F16Data, power_pct: L, alt_ft: L, mach: L) -> 
     let m = data.thrust_idle.rows().expect("validated 2-D").locate(mach);
     let h = data.thrust_idle.cols().locate(alt_ft);
     let tmil = data.thrust_mil.at_2d(m, h);
-    crate::pick!(
+    pick!(
         power_pct.lt(L::splat(50.0)),
         {
             let tidl = data.thrust_idle.at_2d(m, h);
