@@ -183,7 +183,13 @@ pub fn rk4_step_at<V: StateVector, E>(mut f: impl Rhs<V, E>, x: &V, h: f64) -> R
     let mut out = *x;
     let h6 = h / 6.0;
     for (i, o) in out.as_mut_slice().iter_mut().enumerate() {
-        *o = rk4_combine(*o, [k1, k2, k3, k4].map(|k| k.as_slice()[i]), h6);
+        let k = [
+            k1.as_slice()[i],
+            k2.as_slice()[i],
+            k3.as_slice()[i],
+            k4.as_slice()[i],
+        ];
+        *o = rk4_combine(*o, k, h6);
     }
     Ok(out)
 }
