@@ -41,7 +41,7 @@ impl Trail {
     }
 
     pub(super) fn push(&mut self, p: [f32; 3]) {
-        if self.seen % self.stride == 0 {
+        if self.seen.is_multiple_of(self.stride) {
             self.kept.push(p);
             // With stride 1 the latest point is always kept; otherwise leave it a place.
             let max_kept = if self.stride == 1 {
@@ -61,7 +61,7 @@ impl Trail {
     /// The path: the kept points and, if it was not kept, the latest one.
     pub(super) fn points(&self) -> Vec<[f32; 3]> {
         let mut pts = self.kept.clone();
-        let last_kept = self.seen > 0 && (self.seen - 1) % self.stride == 0;
+        let last_kept = self.seen > 0 && (self.seen - 1).is_multiple_of(self.stride);
         if let (Some(p), false) = (self.latest, last_kept) {
             pts.push(p);
         }
