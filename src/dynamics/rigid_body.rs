@@ -92,7 +92,7 @@ pub struct RigidBodyRates<L = f64> {
 ///
 /// `x` holds at least the 12 rigid-body states in [`idx`] order. The caller guarantees
 /// `VT > 0`, `|β| < 90°` and `|θ| < 90°`.
-#[inline(always)]
+#[cfg_attr(not(debug_assertions), inline(always))]
 pub fn flat_earth<L: Lane>(
     x: &[L],
     fm: &ForcesMoments<L>,
@@ -164,7 +164,7 @@ pub fn flat_earth<L: Lane>(
 
 /// Rates of VT, α and β from the body velocity `[u, v, w]` and its rate (book eq. 2.3-6
 /// differentiated, as in subroutine F); `cos_beta` = cos β.
-#[inline(always)]
+#[cfg_attr(not(debug_assertions), inline(always))]
 pub fn wind_axis_rates<L: Lane>(vt: L, cos_beta: L, uvw: [L; 3], uvw_dot: [L; 3]) -> [L; 3] {
     let [u, v, w] = uvw;
     let [udot, vdot, wdot] = uvw_dot;
@@ -180,7 +180,7 @@ pub fn wind_axis_rates<L: Lane>(vt: L, cos_beta: L, uvw: [L; 3], uvw_dot: [L; 3]
 
 /// Body angular acceleration `[ṗ, q̇, ṙ]` from the moment equations with the c1..c9
 /// constants (eq. 2.5-19) and the rotor momentum hx along body x.
-#[inline(always)]
+#[cfg_attr(not(debug_assertions), inline(always))]
 pub fn angular_acceleration<L: Lane>(
     pqr: [L; 3],
     fm: &ForcesMoments<L>,

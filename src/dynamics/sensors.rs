@@ -39,7 +39,7 @@ pub fn normal_load_factor_g(specific_force_fps2: [f64; 3], g_fps2: f64) -> f64 {
 /// Normal load factor (g) sensed at body position `r_ft`: the z row of
 /// [`accelerometer_fps2`] alone, with ω × (ω × r) = ω (ω·r) − r |ω|² — what a model
 /// evaluated millions of times per second needs of it.
-#[inline(always)]
+#[cfg_attr(not(debug_assertions), inline(always))]
 pub fn normal_load_factor_at_g<L: Lane>(
     specific_force_z_fps2: L,
     omega_rps: [L; 3],

@@ -45,7 +45,7 @@ pub struct AirData<L = f64> {
 ///
 /// `rho0_slug_per_ft3` is the sea-level density (0.002377 in the book). Valid for
 /// `alt_ft < MAX_ALT_FT`; the caller checks the domain.
-#[inline(always)]
+#[cfg_attr(not(debug_assertions), inline(always))]
 pub fn air_data<L: Lane>(vt_fps: L, alt_ft: L, rho0_slug_per_ft3: f64) -> AirData<L> {
     let tfac = L::splat(1.0) - alt_ft * LAPSE_PER_FT;
     let t = L::select(

@@ -48,7 +48,7 @@ const C6: f64 = -1.135_964_755_778_819_482_65e-11;
 /// Below 1 ulp for |x| < 2^19·π/2 ≈ 8·10⁵ rad (the exact three-round reduction); beyond
 /// that the reduction loses bits gradually (the model's angles never get there). NaN and
 /// ±∞ give NaN.
-#[inline(always)]
+#[cfg_attr(not(debug_assertions), inline(always))]
 pub fn sin_cos<L: Lane>(x: L) -> (L, L) {
     // n = rint(x · 2/π); the quadrant is n mod 4, in the low bits of the rounded sum.
     let t = x * INV_PIO2 + TO_INT;
@@ -71,20 +71,20 @@ pub fn sin_cos<L: Lane>(x: L) -> (L, L) {
 }
 
 /// sin of `x` (rad); see [`sin_cos`].
-#[inline(always)]
+#[cfg_attr(not(debug_assertions), inline(always))]
 pub fn sin<L: Lane>(x: L) -> L {
     sin_cos(x).0
 }
 
 /// cos of `x` (rad); see [`sin_cos`].
-#[inline(always)]
+#[cfg_attr(not(debug_assertions), inline(always))]
 pub fn cos<L: Lane>(x: L) -> L {
     sin_cos(x).1
 }
 
 /// One round of fdlibm's reduction: `r − n·p` with `p` exact, the rounding error folded
 /// into the tail `w` with the next piece `pt`.
-#[inline(always)]
+#[cfg_attr(not(debug_assertions), inline(always))]
 fn reduce_round<L: Lane>(r: L, n: L, p: f64, pt: f64) -> (L, L) {
     let t = r;
     let w = n * p;
@@ -94,7 +94,7 @@ fn reduce_round<L: Lane>(r: L, n: L, p: f64, pt: f64) -> (L, L) {
 }
 
 /// fdlibm `__kernel_sin(x, y, 1)`: sin(x + y) for |x| ≤ π/4, y the tail of x.
-#[inline(always)]
+#[cfg_attr(not(debug_assertions), inline(always))]
 fn kernel_sin<L: Lane>(x: L, y: L) -> L {
     let z = x * x;
     let w = z * z;
@@ -104,7 +104,7 @@ fn kernel_sin<L: Lane>(x: L, y: L) -> L {
 }
 
 /// fdlibm `__kernel_cos(x, y)` (musl's form): cos(x + y) for |x| ≤ π/4.
-#[inline(always)]
+#[cfg_attr(not(debug_assertions), inline(always))]
 fn kernel_cos<L: Lane>(x: L, y: L) -> L {
     let z = x * x;
     let w = z * z;
@@ -130,7 +130,7 @@ const P5: f64 = 4.138_136_797_057_238_460_39e-8;
 pub const EXP_RANGE: [f64; 2] = [-708.0, 709.0];
 
 /// e^x, below 1 ulp. Arguments are clamped to [`EXP_RANGE`]; NaN gives NaN.
-#[inline(always)]
+#[cfg_attr(not(debug_assertions), inline(always))]
 pub fn exp<L: Lane>(x: L) -> L {
     let nan = x.ge(x).not(); // NaN lanes (x ≠ x)
     let x = x.max(L::splat(EXP_RANGE[0])).min(L::splat(EXP_RANGE[1]));
@@ -163,7 +163,7 @@ const TWO_52: f64 = 4_503_599_627_370_496.0;
 
 /// ln x, below 1 ulp for positive normal x; 0 → −∞, x < 0 and NaN → NaN, +∞ → +∞,
 /// subnormals are taken as 0 (−∞).
-#[inline(always)]
+#[cfg_attr(not(debug_assertions), inline(always))]
 pub fn ln<L: Lane>(x: L) -> L {
     // x = 2^k (1 + f) with √2/2 < 1 + f < √2: shift the mantissa so that the exponent field
     // rounds at √2, as fdlibm does on the high word.
@@ -198,7 +198,7 @@ pub fn ln<L: Lane>(x: L) -> L {
 }
 
 /// `base^exponent` for `base > 0` as `exp(exponent · ln base)` (the air-data density law).
-#[inline(always)]
+#[cfg_attr(not(debug_assertions), inline(always))]
 pub fn powf<L: Lane>(base: L, exponent: f64) -> L {
     exp(ln(base) * exponent)
 }

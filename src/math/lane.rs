@@ -7,6 +7,11 @@
 //! nothing contracts a multiply and an add into an FMA (Rust never does so on its own). The
 //! elementary functions the model needs are in [`crate::math::elementary`], written once over
 //! this trait for the same reason.
+//!
+//! The kernel's functions are `#[inline(always)]` in optimized builds only — where they must be
+//! inlined into the SIMD dispatch clones ([`crate::sim::batch`]) to be compiled with their
+//! vector instructions; a debug build keeps them out of line (same results, slower), because
+//! the whole kernel inlined at `opt-level = 0` needs more than a thread's stack.
 
 // Lane-wise loops index every array by the lane number on purpose: it is the shape the
 // reader (and the vectorizer) should see.

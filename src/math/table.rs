@@ -86,7 +86,7 @@ impl Axis {
 
     /// Locate `x` (one value or a block of lanes): segment index clamped to the end
     /// segments, fraction unclamped.
-    #[inline(always)]
+    #[cfg_attr(not(debug_assertions), inline(always))]
     pub fn locate<L: Lane>(&self, x: L) -> Position<L> {
         let bp = &self.breakpoints;
         let last = bp.len() - 2;
@@ -198,14 +198,14 @@ impl Table {
     }
 
     /// Interpolate a 1-D table at a position located on an axis equal to its own.
-    #[inline(always)]
+    #[cfg_attr(not(debug_assertions), inline(always))]
     pub fn at_1d<L: Lane>(&self, c: Position<L>) -> L {
         let v = &self.values;
         lerp(L::gather(v, c.index), L::gather(v, c.index + 1), c.frac)
     }
 
     /// Interpolate a 2-D table at positions located on axes equal to its own.
-    #[inline(always)]
+    #[cfg_attr(not(debug_assertions), inline(always))]
     pub fn at_2d<L: Lane>(&self, r: Position<L>, c: Position<L>) -> L {
         let n = self.cols.len();
         let v = &self.values;
@@ -218,7 +218,7 @@ impl Table {
 
 /// Linear interpolation `(1 − f) a + f b`, exact at both ends: the last breakpoint of an
 /// axis is reached with `f = 1`, where the form `a + f (b − a)` can miss `b` by an ulp.
-#[inline(always)]
+#[cfg_attr(not(debug_assertions), inline(always))]
 fn lerp<L: Lane>(a: L, b: L, f: L) -> L {
     (L::splat(1.0) - f) * a + f * b
 }

@@ -85,7 +85,7 @@ pub struct Loads<L = f64> {
 impl<L: Lane> Loads<L> {
     /// The specific force (force per unit mass, gravity excluded) in body axes, ft/s²: what
     /// an accelerometer at the c.g. senses.
-    #[inline(always)]
+    #[cfg_attr(not(debug_assertions), inline(always))]
     pub fn specific_force_fps2(&self, mp: &MassProperties) -> [L; 3] {
         let rm = mp.inv_mass_per_slug;
         [
@@ -97,7 +97,7 @@ impl<L: Lane> Loads<L> {
 
     /// The six outputs of [`LOADS_OUTPUT_INFO`]: AN = −a_z/g and ALAT = a_y/g from the
     /// specific force `a_fps2`, then Mach, q̄, thrust, and the pilot-station load factor.
-    #[inline(always)]
+    #[cfg_attr(not(debug_assertions), inline(always))]
     pub fn outputs(&self, a_fps2: [L; 3], g_fps2: f64, an_pilot_g: L) -> [L; 6] {
         [
             -a_fps2[2] / g_fps2,

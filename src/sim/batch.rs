@@ -248,7 +248,7 @@ dispatch! {
 }
 
 /// Group `g` (of [`Lane::LANES`] lanes) of every row of `rows`.
-#[inline(always)]
+#[cfg_attr(not(debug_assertions), inline(always))]
 fn groups<L: Lane, const R: usize>(rows: &[[f64; BLOCK]; R], g: usize) -> [L; R] {
     let w = L::LANES;
     let mut r = [L::splat(0.0); R];
@@ -259,7 +259,7 @@ fn groups<L: Lane, const R: usize>(rows: &[[f64; BLOCK]; R], g: usize) -> [L; R]
 }
 
 /// Write `v` to group `g` of every row of `rows`.
-#[inline(always)]
+#[cfg_attr(not(debug_assertions), inline(always))]
 fn put_groups<L: Lane, const R: usize>(rows: &mut [[f64; BLOCK]; R], g: usize, v: &[L; R]) {
     let w = L::LANES;
     for (row, x) in rows.iter_mut().zip(v) {
@@ -268,7 +268,7 @@ fn put_groups<L: Lane, const R: usize>(rows: &mut [[f64; BLOCK]; R], g: usize, v
 }
 
 /// The block's lane parameters of group `g`.
-#[inline(always)]
+#[cfg_attr(not(debug_assertions), inline(always))]
 fn params<L: Lane>(b: &Block, g: usize) -> LaneParams<L> {
     LaneParams {
         xcg: L::load(&b.xcg[g * L::LANES..]),
@@ -277,7 +277,7 @@ fn params<L: Lane>(b: &Block, g: usize) -> LaneParams<L> {
 }
 
 /// The block's derivative, `BLOCK / LANES` groups of lanes.
-#[inline(always)]
+#[cfg_attr(not(debug_assertions), inline(always))]
 fn derive_lanes<L: Lane>(
     ac: &F16,
     b: &Block,
@@ -308,7 +308,7 @@ struct BlockRhs<'a, L: Lane> {
 }
 
 impl<L: Lane> LaneRhs<L, 13> for BlockRhs<'_, L> {
-    #[inline(always)]
+    #[cfg_attr(not(debug_assertions), inline(always))]
     fn rates(&mut self, stage: usize, x: &[L; 13]) -> [L; 13] {
         let u = groups(&self.surfaces[2 * self.sub_step + stage], self.group);
         let (xd, _, m) = self.ac.derivatives_lanes(x, &u, &self.p);
@@ -319,7 +319,7 @@ impl<L: Lane> LaneRhs<L, 13> for BlockRhs<'_, L> {
 
 /// The block as `BLOCK / LANES` groups of lanes, each through `n` RK4 sub-steps of the lane
 /// kernel. Inlined into each dispatch clone, so the whole kernel is compiled for its level.
-#[inline(always)]
+#[cfg_attr(not(debug_assertions), inline(always))]
 fn integrate_lanes<L: Lane>(ac: &F16, b: &mut Block, n: u64, h: f64) -> [bool; BLOCK] {
     let mut ok = [false; BLOCK];
     for g in 0..BLOCK / L::LANES {

@@ -196,7 +196,7 @@ pub fn rk4_step_at<V: StateVector, E>(mut f: impl Rhs<V, E>, x: &V, h: f64) -> R
 
 /// RK4's update of one state element, `x + h/6 (k1 + 2 (k2 + k3) + k4)` (`h6` = h/6): the
 /// arithmetic [`rk4_step_at`] and [`rk4_lanes`] share.
-#[inline(always)]
+#[cfg_attr(not(debug_assertions), inline(always))]
 pub fn rk4_combine<L: Lane>(x: L, k: [L; 4], h6: f64) -> L {
     x + (k[0] + (k[1] + k[2]) * 2.0 + k[3]) * h6
 }
@@ -211,7 +211,7 @@ pub trait LaneRhs<L, const N: usize> {
 }
 
 /// One RK4 step of `N` states over lanes ([`Lane`]): the arithmetic of [`rk4_step_at`].
-#[inline(always)]
+#[cfg_attr(not(debug_assertions), inline(always))]
 pub fn rk4_lanes<L: Lane, const N: usize>(
     f: &mut impl LaneRhs<L, N>,
     x: &[L; N],
@@ -230,7 +230,7 @@ pub fn rk4_lanes<L: Lane, const N: usize>(
 }
 
 /// `x + c k`, element-wise, as [`StateVector::add_scaled`] computes it.
-#[inline(always)]
+#[cfg_attr(not(debug_assertions), inline(always))]
 fn add_scaled_lanes<L: Lane, const N: usize>(x: &[L; N], k: &[L; N], c: f64) -> [L; N] {
     let mut out = *x;
     for i in 0..N {

@@ -65,7 +65,7 @@ pub struct AeroInput<L = f64> {
 
 /// The coefficient build-up of subroutine F, evaluated top to bottom as in the book, for one
 /// condition or a block of lanes.
-#[inline(always)]
+#[cfg_attr(not(debug_assertions), inline(always))]
 pub fn coefficients<L: Lane>(d: &F16Data, i: &AeroInput<L>) -> Coefficients<L> {
     let k = &d.constants;
     // Locate each shared axis once (the data loader guarantees the axes are shared).

@@ -4,7 +4,7 @@ use super::data::F16Data;
 use crate::math::lane::{pick, Lane};
 
 /// Throttle gearing: commanded power (%) from throttle position (0..1), function TGEAR.
-#[inline(always)]
+#[cfg_attr(not(debug_assertions), inline(always))]
 pub fn commanded_power_pct<L: Lane>(throttle: L) -> L {
     pick!(
         throttle.le(L::splat(0.77)),
@@ -14,7 +14,7 @@ pub fn commanded_power_pct<L: Lane>(throttle: L) -> L {
 }
 
 /// Reciprocal time constant of the power lag, 1/s, function RTAU.
-#[inline(always)]
+#[cfg_attr(not(debug_assertions), inline(always))]
 fn rtau<L: Lane>(dp: L) -> L {
     L::select(
         dp.le(L::splat(25.0)),
@@ -29,7 +29,7 @@ fn rtau<L: Lane>(dp: L) -> L {
 
 /// Rate of change of engine power (%/s), function PDOT: a first-order lag whose time constant
 /// depends on the power change, with the afterburner boundary at 50 %.
-#[inline(always)]
+#[cfg_attr(not(debug_assertions), inline(always))]
 pub fn power_rate_pct_ps<L: Lane>(power_pct: L, commanded_pct: L) -> L {
     let (fifty, five) = (L::splat(50.0), L::splat(5.0));
     let cmd_ab = commanded_pct.ge(fifty);
@@ -51,7 +51,7 @@ pub fn power_rate_pct_ps<L: Lane>(power_pct: L, commanded_pct: L) -> L {
 /// Linear extrapolation beyond the tables (the book's rule above 50 000 ft and Mach 1; below
 /// 0 ft the book's first segment is extended too; the caller rejects altitudes at or below
 /// −10 000 ft, where the book's index would leave its array).
-#[inline(always)]
+#[cfg_attr(not(debug_assertions), inline(always))]
 pub fn thrust_lbf<L: Lane>(data: &F16Data, power_pct: L, alt_ft: L, mach: L) -> L {
     let m = data.thrust_idle.rows().expect("validated 2-D").locate(mach);
     let h = data.thrust_idle.cols().locate(alt_ft);

@@ -52,7 +52,7 @@ impl F16 {
 
     /// Air data, engine and aerodynamic coefficients of subroutine F, dimensionalized, once
     /// VT > 0 and the altitude are known to be in the domain.
-    #[inline(always)]
+    #[cfg_attr(not(debug_assertions), inline(always))]
     pub(super) fn loads_lanes<L: Lane>(&self, a: &AirRelative<L>, u: &[L; 4], xcg: L) -> Loads<L> {
         let d = &*self.data;
         let k = &d.constants;
@@ -97,7 +97,7 @@ impl F16 {
 
     /// The state rates and outputs from the loads: the flat-Earth equations of motion, the
     /// wind added to the ground track, the load factors.
-    #[inline(always)]
+    #[cfg_attr(not(debug_assertions), inline(always))]
     pub(super) fn rates_lanes<L: Lane>(
         &self,
         x: &[L; 13],
@@ -130,7 +130,7 @@ impl F16 {
     /// 90°, the altitude inside the model's (the scalar [`crate::Aircraft::derivatives`]
     /// returns an error exactly where a lane is invalid; the values of invalid lanes are
     /// meaningless).
-    #[inline(always)]
+    #[cfg_attr(not(debug_assertions), inline(always))]
     pub fn derivatives_lanes<L: Lane>(
         &self,
         x: &[L; 13],
@@ -155,7 +155,7 @@ impl F16 {
 
 /// The lanes where the derivative is defined (the checks of [`crate::Aircraft::derivatives`]
 /// for calm air).
-#[inline(always)]
+#[cfg_attr(not(debug_assertions), inline(always))]
 pub fn in_domain<L: Lane>(x: &[L; 13], u: &[L; 4]) -> L::Mask {
     let half_pi = L::splat(core::f64::consts::FRAC_PI_2);
     let mut ok = within(x[idx::VT], L::splat(0.0), L::splat(f64::INFINITY))
@@ -173,7 +173,7 @@ pub fn in_domain<L: Lane>(x: &[L; 13], u: &[L; 4]) -> L::Mask {
 }
 
 /// `lo < v < hi` (the open domains of [`in_domain`]).
-#[inline(always)]
+#[cfg_attr(not(debug_assertions), inline(always))]
 fn within<L: Lane>(v: L, lo: L, hi: L) -> L::Mask {
     v.gt(lo).and(v.lt(hi))
 }
