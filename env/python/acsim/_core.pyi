@@ -45,6 +45,7 @@ __all__ = [
     "Trajectory",
     "TrimResult",
     "__version__",
+    "cpu_features",
     "gravity",
     "task_layout",
     "task_rewards",
