@@ -137,19 +137,25 @@ impl F16 {
         u: &[L; 4],
         p: &LaneParams<L>,
     ) -> ([L; 13], [L; 6], L::Mask) {
-        let air = AirRelative {
-            vt_fps: x[idx::VT],
-            alpha_rad: x[idx::ALPHA],
-            beta_rad: x[idx::BETA],
-            p_rps: x[idx::P],
-            q_rps: x[idx::Q],
-            r_rps: x[idx::R],
-            alt_ft: x[idx::ALT],
-            power_pct: x[POWER],
-        };
-        let loads = self.loads_lanes(&air, u, p.xcg);
+        let loads = self.loads_lanes(&calm_air(x), u, p.xcg);
         let (xd, y) = self.rates_lanes(x, &loads, p.wind_ned_fps);
         (xd, y, in_domain(x, u))
+    }
+}
+
+/// The air-relative motion in calm air: the state's own airspeed, angles and rates (they are
+/// relative to the steady air mass).
+#[cfg_attr(not(debug_assertions), inline(always))]
+pub fn calm_air<L: Lane>(x: &[L; 13]) -> AirRelative<L> {
+    AirRelative {
+        vt_fps: x[idx::VT],
+        alpha_rad: x[idx::ALPHA],
+        beta_rad: x[idx::BETA],
+        p_rps: x[idx::P],
+        q_rps: x[idx::Q],
+        r_rps: x[idx::R],
+        alt_ft: x[idx::ALT],
+        power_pct: x[POWER],
     }
 }
 

@@ -341,16 +341,7 @@ impl Aircraft for F16 {
         // The state's velocity and rates are relative to the steady air mass; a gust moves
         // the local air on top of it.
         let air = if !self.gusty {
-            AirRelative {
-                vt_fps: x[idx::VT],
-                alpha_rad: x[idx::ALPHA],
-                beta_rad: x[idx::BETA],
-                p_rps: x[idx::P],
-                q_rps: x[idx::Q],
-                r_rps: x[idx::R],
-                alt_ft: x[idx::ALT],
-                power_pct: x[POWER],
-            }
+            kernel::calm_air(x)
         } else {
             AirRelative::in_gust(
                 body_velocity_fps(x[idx::VT], x[idx::ALPHA], x[idx::BETA]),
