@@ -187,7 +187,7 @@ macro_rules! arith {
 
 /// The operations whose intrinsics differ only in their prefix between SSE2 and AVX.
 macro_rules! common {
-    ($t:ident, $n:literal, $reg:ty, $splat:ident, $loadu:ident, $storeu:ident, $sqrt:ident,
+    ($t:ident, $n:literal, $splat:ident, $loadu:ident, $storeu:ident, $sqrt:ident,
      $min:ident, $max:ident, $xor:ident, $andnot:ident) => {
         impl $t {
             #[inline(always)]
@@ -340,7 +340,6 @@ arith!(F64x2, _mm_set1_pd: Add add _mm_add_pd, Sub sub _mm_sub_pd, Mul mul _mm_m
 common!(
     F64x2,
     2,
-    __m128d,
     _mm_set1_pd,
     _mm_loadu_pd,
     _mm_storeu_pd,
@@ -483,7 +482,6 @@ arith!(F64x4, _mm256_set1_pd: Add add _mm256_add_pd, Sub sub _mm256_sub_pd,
 common!(
     F64x4,
     4,
-    __m256d,
     _mm256_set1_pd,
     _mm256_loadu_pd,
     _mm256_storeu_pd,
@@ -622,7 +620,6 @@ arith!(F64x8, _mm512_set1_pd: Add add _mm512_add_pd, Sub sub _mm512_sub_pd,
 common!(
     F64x8,
     8,
-    __m512d,
     _mm512_set1_pd,
     _mm512_loadu_pd,
     _mm512_storeu_pd,

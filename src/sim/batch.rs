@@ -136,8 +136,10 @@ fn step_block(
         }
         let t_s = sim.time_s();
         let state: [f64; 13] = core::array::from_fn(|k| block.x[k][lane]);
+        // The committed surfaces: the block's last row, surfaces_after(start, dt) already.
+        let end = &block.surfaces[block.surfaces.len() - 1];
         let end_surfaces =
-            (!sim.actuators().is_empty()).then(|| sim.surfaces_after(sim.surfaces(), dt_s));
+            (!sim.actuators().is_empty()).then(|| core::array::from_fn(|c| end[c][lane]));
         let status = sim.finish_step(t_s, dt_s, state, end_surfaces);
         let end = block.end_ok[lane].then(|| Derivatives {
             state_dot: core::array::from_fn(|k| block.end_xd[k][lane]),
