@@ -7,7 +7,7 @@ use acsim::math::cpu::SimdLevel;
 use acsim::sim::batch::{step_all, EndDerivatives, BLOCK};
 use acsim::{SimError, Simulation, StepStatus, F16};
 
-use crate::config::{Overrides, TaskError, N_ACTIONS, N_RANDOM};
+use crate::config::{Overrides, TaskError, N_RANDOM};
 use crate::episode::{Episode, Task};
 
 /// Outputs of a batch call, row-major, one row per env.
@@ -219,15 +219,16 @@ impl Batch {
         out: BatchOut<'_>,
     ) -> Result<(), TaskError> {
         let n = self.len();
-        if actions.len() != n * N_ACTIONS {
+        let na = self.task.actions().len();
+        if actions.len() != n * na {
             return Err(TaskError::Action(format!(
-                "actions: expected shape ({n}, {N_ACTIONS}), got {} values",
+                "actions: expected shape ({n}, {na}), got {} values",
                 actions.len()
             )));
         }
-        for (i, a) in actions.chunks_exact(N_ACTIONS).enumerate() {
+        for (i, a) in actions.chunks_exact(na).enumerate() {
             if !self.prev_done[i] {
-                Task::check_action(a, Some(i))?;
+                self.task.check_action(a, Some(i))?;
             }
         }
         Self::check_rand(rand, n)?;
@@ -263,7 +264,7 @@ impl Batch {
             .episodes
             .chunks_mut(rows)
             .zip(self.prev_done.chunks_mut(rows))
-            .zip(actions.chunks(rows * N_ACTIONS))
+            .zip(actions.chunks(rows * na))
             .zip(rand.chunks(rows * N_RANDOM))
             .zip(out.obs.chunks_mut(rows * d))
             .zip(out.reward.chunks_mut(rows))
@@ -329,7 +330,8 @@ impl Rows<'_> {
     fn run(self, task: &Task, max_steps: Option<u64>, pre_reset: bool, simd: SimdLevel) {
         let (d, il) = (task.kind().obs_len(), task.kind().info_len());
         let o = self.out;
-        let act = |j: usize| &self.act[j * N_ACTIONS..(j + 1) * N_ACTIONS];
+        let na = task.actions().len();
+        let act = |j: usize| &self.act[j * na..(j + 1) * na];
         let mut stepping = Vec::with_capacity(self.eps.len());
         let mut steps_now = vec![false; self.eps.len()];
         for (j, ep) in self.eps.iter_mut().enumerate() {
@@ -370,7 +372,7 @@ impl Rows<'_> {
                 o.terminated[j] = false;
                 o.truncated[j] = false;
             } else {
-                let r = task.end_step_with(ep, act(j), flown[j].take(), ends[j].take());
+                let r = task.end_step_with(ep, flown[j].take(), ends[j].take());
                 o.reward[j] = r.reward;
                 o.terminated[j] = r.terminated;
                 o.truncated[j] = max_steps.is_some_and(|m| ep.steps() >= m);
@@ -386,6 +388,7 @@ impl Rows<'_> {
 mod tests {
     use super::*;
     use crate::config::TaskConfig;
+    use crate::config::N_ACTIONS;
     use crate::episode::test_rand as rand;
     use crate::tasks::TaskKind;
 

@@ -10,6 +10,55 @@ use acsim::TrimError;
 pub const N_ACTIONS: usize = 4;
 /// Names of the actions, in action order.
 pub const ACTION_NAMES: [&str; N_ACTIONS] = ["elevator", "aileron", "rudder", "throttle"];
+/// Values per action in the autopilot action mode: altitude, heading and airspeed commands.
+pub const N_AUTOPILOT_ACTIONS: usize = 3;
+/// Names of the autopilot-mode actions, in action order.
+pub const AUTOPILOT_ACTION_NAMES: [&str; N_AUTOPILOT_ACTIONS] =
+    ["alt_cmd", "heading_cmd", "vt_cmd"];
+/// Full-scale offsets of the autopilot-mode commands from the current state (action ±1):
+/// altitude ft, heading deg, true airspeed ft/s.
+pub const AUTOPILOT_COMMAND_RANGE: [f64; N_AUTOPILOT_ACTIONS] = [1000.0, 90.0, 100.0];
+
+/// How an action flies the aircraft (the envs' `action_mode`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum ActionMode {
+    /// `"surfaces"`: [`N_ACTIONS`] values, elevator, aileron, rudder and throttle, each in
+    /// `[-1, 1]` over its range in the data envelope.
+    #[default]
+    Surfaces,
+    /// `"autopilot"`: [`N_AUTOPILOT_ACTIONS`] values in `[-1, 1]`, the offsets of the
+    /// commanded altitude, heading and airspeed from their current values
+    /// ([`AUTOPILOT_COMMAND_RANGE`] at ±1); the classical autopilot ([`acsim::autopilot`],
+    /// sampled once per agent step) flies the surfaces.
+    Autopilot,
+}
+
+impl ActionMode {
+    /// The mode's name in [`ACTION_MODES`] (`"surfaces"`, `"autopilot"`).
+    pub fn name(self) -> &'static str {
+        ACTION_MODES
+            .iter()
+            .find(|r| r.value == self)
+            .map_or("surfaces", |r| r.name)
+    }
+}
+
+/// The action modes by name (`action_mode=`).
+pub const ACTION_MODES: [acsim::names::Named<ActionMode>; 2] = [
+    acsim::names::Named {
+        name: "surfaces",
+        code: 0,
+        value: ActionMode::Surfaces,
+        description: "normalized elevator, aileron, rudder and throttle",
+    },
+    acsim::names::Named {
+        name: "autopilot",
+        code: 1,
+        value: ActionMode::Autopilot,
+        description: "altitude, heading and airspeed commands to the classical autopilot",
+    },
+];
+
 /// Uniform random numbers in `[0, 1)` a reset consumes.
 pub const N_RANDOM: usize = 32;
 /// Observations are clipped to `[-OBS_CLIP, OBS_CLIP]` (the declared observation space).
@@ -103,6 +152,8 @@ pub struct TaskConfig {
     /// 1/20.2 s with position and rate limits); off: the surfaces follow the actions
     /// instantly.
     pub actuators: bool,
+    /// How an action flies the aircraft.
+    pub action_mode: ActionMode,
 }
 
 impl Default for TaskConfig {
@@ -115,6 +166,7 @@ impl Default for TaskConfig {
             trim_alt_ft: DEFAULT_TRIM_ALT_FT,
             reset_noise_scale: DEFAULT_RESET_NOISE_SCALE,
             actuators: DEFAULT_ACTUATORS,
+            action_mode: ActionMode::Surfaces,
         }
     }
 }
@@ -142,6 +194,9 @@ pub enum TaskError {
     /// A reset override is invalid.
     #[error("reset options: {0}")]
     Options(String),
+    /// The autopilot of the autopilot action mode cannot be built (its sample time).
+    #[error("action_mode=\"autopilot\": {0}")]
+    Autopilot(#[from] acsim::control::ControlError),
     /// No task of that name.
     #[error(
         "unknown task `{0}` (expected altitude_hold, heading_hold, attitude_tracking or waypoints)"

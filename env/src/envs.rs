@@ -15,9 +15,9 @@ use pyo3::types::{PyDict, PyDictMethods, PyString};
 
 use crate::batch::{Batch, BatchOut};
 use crate::config::{
-    info_layout, Overrides, TaskConfig, TaskError, DEFAULT_ACTUATORS, DEFAULT_AGENT_HZ,
-    DEFAULT_RESET_NOISE_SCALE, DEFAULT_SIM_HZ, DEFAULT_TRIM_ALT_FT, DEFAULT_TRIM_VT_FPS,
-    DEFAULT_XCG, N_ACTIONS, N_RANDOM,
+    info_layout, ActionMode, Overrides, TaskConfig, TaskError, ACTION_MODES, DEFAULT_ACTUATORS,
+    DEFAULT_AGENT_HZ, DEFAULT_RESET_NOISE_SCALE, DEFAULT_SIM_HZ, DEFAULT_TRIM_ALT_FT,
+    DEFAULT_TRIM_VT_FPS, DEFAULT_XCG, N_AUTOPILOT_ACTIONS, N_RANDOM,
 };
 use crate::episode::{Episode, Task};
 use crate::errors::{value, Result};
@@ -30,6 +30,7 @@ fn kind_of(name: &str) -> Result<TaskKind> {
     TaskKind::from_name(name).ok_or_else(|| TaskError::UnknownTask(name.to_owned()).into())
 }
 
+#[allow(clippy::too_many_arguments)] // the env constructors' keyword arguments, one each
 fn config(
     agent_hz: f64,
     sim_hz: f64,
@@ -38,8 +39,11 @@ fn config(
     trim_alt_ft: f64,
     reset_noise_scale: f64,
     actuators: bool,
-) -> TaskConfig {
-    TaskConfig {
+    action_mode: &str,
+) -> Result<TaskConfig> {
+    let mode = acsim::names::by_name(&ACTION_MODES, "action_mode", action_mode)
+        .map_err(|e| value(e.to_string()))?;
+    Ok(TaskConfig {
         agent_hz,
         sim_hz,
         xcg,
@@ -47,7 +51,8 @@ fn config(
         trim_alt_ft,
         reset_noise_scale,
         actuators,
-    }
+        action_mode: mode.value,
+    })
 }
 
 fn by_name(
@@ -153,17 +158,31 @@ fn parse_options(kind: TaskKind, options: Option<&Bound<'_, PyDict>>) -> Result<
     Ok(o)
 }
 
-/// The action of `task` for the physical controls `controls` (validated).
+/// The action of `task` for the physical controls `controls` (validated; surfaces mode).
 fn action_for<'py>(
     task: &Task,
     py: Python<'py>,
     controls: PyReadonlyArray1<'py, f64>,
 ) -> Result<Bound<'py, PyArray1<f32>>> {
+    if task.actions().mode() != ActionMode::Surfaces {
+        return Err(value(
+            "action_for maps controls to a surfaces action; with action_mode=\"autopilot\" \
+             an action is the altitude, heading and airspeed offsets of the autopilot's commands",
+        ));
+    }
     let u: [f64; 4] = crate::model::fixed("controls", &controls)?;
     if let Some(k) = u.iter().position(|v| !v.is_finite()) {
         return Err(value(format!("controls[{k}] = {} is not finite", u[k])));
     }
     Ok(PyArray1::from_slice(py, &task.action_for(&u)))
+}
+
+/// The action of `task` that holds the trimmed start (see `Task.trim_action`).
+fn trim_action<'py>(task: &Task, py: Python<'py>) -> Bound<'py, PyArray1<f32>> {
+    match task.actions().mode() {
+        ActionMode::Surfaces => PyArray1::from_slice(py, &task.action_for(&task.trim_point().1)),
+        ActionMode::Autopilot => PyArray1::from_slice(py, &[0.0f32; N_AUTOPILOT_ACTIONS]),
+    }
 }
 
 /// Per-row reset options: a list of `n` dicts (or None: no overrides for that row).
@@ -287,7 +306,8 @@ impl PyTask {
     #[new]
     #[pyo3(signature = (task, *, agent_hz = DEFAULT_AGENT_HZ, sim_hz = DEFAULT_SIM_HZ,
         xcg = DEFAULT_XCG, trim_vt_fps = DEFAULT_TRIM_VT_FPS, trim_alt_ft = DEFAULT_TRIM_ALT_FT,
-        reset_noise_scale = DEFAULT_RESET_NOISE_SCALE, actuators = DEFAULT_ACTUATORS))]
+        reset_noise_scale = DEFAULT_RESET_NOISE_SCALE, actuators = DEFAULT_ACTUATORS,
+        action_mode = "surfaces"))]
     #[allow(clippy::too_many_arguments)]
     fn new(
         py: Python<'_>,
@@ -299,6 +319,7 @@ impl PyTask {
         trim_alt_ft: f64,
         reset_noise_scale: f64,
         actuators: bool,
+        action_mode: &str,
     ) -> Result<Self> {
         let kind = kind_of(task)?;
         let c = config(
@@ -309,7 +330,8 @@ impl PyTask {
             trim_alt_ft,
             reset_noise_scale,
             actuators,
-        );
+            action_mode,
+        )?;
         let task = py.detach(|| Task::new(kind, c))?;
         let reward_keys = kind
             .rewards()
@@ -350,8 +372,8 @@ impl PyTask {
         self.outputs(py)
     }
 
-    /// One agent step: (obs, reward, terminated, info). The action (4 float32 in [-1, 1],
-    /// clipped) must be finite.
+    /// One agent step: (obs, reward, terminated, info). The action (`n_actions` float32 in
+    /// [-1, 1], clipped) must be finite.
     #[allow(clippy::type_complexity)]
     fn step<'py>(
         &mut self,
@@ -359,7 +381,9 @@ impl PyTask {
         action: PyReadonlyArray1<'py, f32>,
     ) -> PyResult<(Bound<'py, PyArray1<f32>>, f64, bool, Bound<'py, PyDict>)> {
         let a = action.as_slice().map_err(crate::errors::Error::from)?;
-        Task::check_action(a, None).map_err(crate::errors::Error::from)?;
+        self.task
+            .check_action(a, None)
+            .map_err(crate::errors::Error::from)?;
         let task = &self.task;
         let ep = self
             .episode
@@ -408,10 +432,22 @@ impl PyTask {
     fn trim_controls<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray1<f64>> {
         PyArray1::from_slice(py, &self.task.trim_point().1)
     }
-    /// The action (4, float32) that commands the trimmed controls.
+    /// The action (float32) that holds the trimmed starting condition: the trimmed
+    /// controls (surfaces mode), or zero offsets from the current altitude, heading and
+    /// airspeed (autopilot mode).
     #[getter]
     fn trim_action<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray1<f32>> {
-        PyArray1::from_slice(py, &self.task.action_for(&self.task.trim_point().1))
+        trim_action(&self.task, py)
+    }
+    /// How an action flies the aircraft: `"surfaces"` or `"autopilot"`.
+    #[getter]
+    fn action_mode(&self) -> &'static str {
+        self.task.actions().mode().name()
+    }
+    /// Names of the action's entries, in order.
+    #[getter]
+    fn action_names(&self) -> Vec<&'static str> {
+        self.task.actions().names().to_vec()
     }
     /// The action (4, float32, clipped to [-1, 1]) that commands the physical controls
     /// `controls` (throttle, elevator_deg, aileron_deg, rudder_deg).
@@ -453,7 +489,7 @@ impl PyTaskBatch {
         agent_hz = DEFAULT_AGENT_HZ, sim_hz = DEFAULT_SIM_HZ, xcg = DEFAULT_XCG,
         trim_vt_fps = DEFAULT_TRIM_VT_FPS, trim_alt_ft = DEFAULT_TRIM_ALT_FT,
         reset_noise_scale = DEFAULT_RESET_NOISE_SCALE, actuators = DEFAULT_ACTUATORS,
-        simd = None))]
+        action_mode = "surfaces", simd = None))]
     #[allow(clippy::too_many_arguments)]
     fn new(
         py: Python<'_>,
@@ -468,6 +504,7 @@ impl PyTaskBatch {
         trim_alt_ft: f64,
         reset_noise_scale: f64,
         actuators: bool,
+        action_mode: &str,
         simd: Option<&str>,
     ) -> Result<Self> {
         let kind = kind_of(task)?;
@@ -479,7 +516,8 @@ impl PyTaskBatch {
             trim_alt_ft,
             reset_noise_scale,
             actuators,
-        );
+            action_mode,
+        )?;
         let level = simd
             .map(|s| s.parse::<SimdLevel>().map_err(|e| value(e.to_string())))
             .transpose()?;
@@ -563,7 +601,12 @@ impl PyTaskBatch {
             Some(o) if !o.is_none() => row_options(kind, o, n)?,
             _ => Vec::new(),
         };
-        shape2("actions", actions.shape(), n, N_ACTIONS)?;
+        shape2(
+            "actions",
+            actions.shape(),
+            n,
+            self.batch.task().actions().len(),
+        )?;
         shape2("rand", rand.shape(), n, N_RANDOM)?;
         shape2("obs", obs.shape(), n, kind.obs_len())?;
         shape2("info", info.shape(), n, kind.info_len())?;
@@ -599,6 +642,22 @@ impl PyTaskBatch {
     #[getter]
     fn trim_controls<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray1<f64>> {
         PyArray1::from_slice(py, &self.batch.task().trim_point().1)
+    }
+    /// The action (float32) that holds the trimmed starting condition (see
+    /// `Task.trim_action`).
+    #[getter]
+    fn trim_action<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray1<f32>> {
+        trim_action(self.batch.task(), py)
+    }
+    /// How an action flies the aircraft: `"surfaces"` or `"autopilot"`.
+    #[getter]
+    fn action_mode(&self) -> &'static str {
+        self.batch.task().actions().mode().name()
+    }
+    /// Names of the action's entries, in order.
+    #[getter]
+    fn action_names(&self) -> Vec<&'static str> {
+        self.batch.task().actions().names().to_vec()
     }
     /// Agent step, s.
     #[getter]

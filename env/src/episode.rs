@@ -12,7 +12,8 @@
 
 use core::f64::consts::{FRAC_PI_2, PI};
 
-use acsim::f16_model::{ctrl, POWER};
+use acsim::autopilot::AutopilotState;
+use acsim::f16_model::POWER;
 use acsim::flight::{equip, fly, FlightError, FlightSpec, FlightVisitor, Start, Started};
 use acsim::rigid_body::idx;
 use acsim::sim::batch::EndDerivatives;
@@ -23,9 +24,10 @@ use acsim::{
     TrimTarget, VarKind, F16,
 };
 
+use crate::action::{Actions, ACTION_TO_CONTROL};
 use crate::config::{
-    Overrides, Reason, TaskConfig, TaskError, ACTION_NAMES, ALT_RANGE_FT, MAX_TERMS, N_ACTIONS,
-    N_CONTROLS, N_OUTPUTS, N_RANDOM, N_STATES, OBS_CLIP, VT_RANGE_FPS,
+    Overrides, Reason, TaskConfig, TaskError, ALT_RANGE_FT, MAX_TERMS, N_ACTIONS, N_CONTROLS,
+    N_OUTPUTS, N_RANDOM, N_STATES, OBS_CLIP, VT_RANGE_FPS,
 };
 use crate::tasks::contract::{Goal, Sampler, StepInfo, TaskDef, COMMON_OBS};
 use crate::tasks::TaskKind;
@@ -34,16 +36,18 @@ use crate::tasks::TaskKind;
 /// turbulence seed: the gusts follow from `reset(seed=...)` like everything else.
 const TURBULENCE_SEED_RAND: [usize; 2] = [30, 31];
 
-/// Core control index of each action.
-const ACTION_TO_CONTROL: [usize; N_ACTIONS] =
-    [ctrl::ELEVATOR, ctrl::AILERON, ctrl::RUDDER, ctrl::THROTTLE];
-
 /// One episode: the aircraft in flight and the task's bookkeeping. Plain data (`Clone`).
 #[derive(Debug, Clone)]
 pub struct Episode {
     sim: Simulation<F16>,
     goal: Goal,
+    /// The surfaces action (normalized) of the last step: the agent's, or the autopilot's
+    /// in autopilot mode.
     prev_action: [f32; N_ACTIONS],
+    /// This step's surfaces action (set by [`Task::begin_step`]).
+    applied: [f32; N_ACTIONS],
+    /// The autopilot's integrators and washout (autopilot action mode).
+    autopilot: AutopilotState,
     terms: [f64; MAX_TERMS],
     reason: Reason,
     steps: u64,
@@ -116,10 +120,8 @@ pub struct Task {
     dt_s: f64,
     trim_state: [f64; N_STATES],
     trim_controls: [f64; N_CONTROLS],
-    /// Half-ranges of elevator, aileron, rudder (deg) and the throttle range, from the data
-    /// envelope, in action order.
-    surface_lo: [f64; N_ACTIONS],
-    surface_hi: [f64; N_ACTIONS],
+    /// How an action becomes controls (mode, surface ranges of the data envelope, autopilot).
+    actions: Actions,
     state_limits: Vec<(usize, f64, f64)>,
 }
 
@@ -222,17 +224,18 @@ impl Task {
                 VarKind::Output(_) => {}
             }
         }
+        let dt_s = 1.0 / config.agent_hz;
+        let actions = Actions::new(config.action_mode, surface_lo, surface_hi, &point, dt_s)?;
         Ok(Task {
             kind,
             def: kind.def(),
             config,
             aircraft,
             spec,
-            dt_s: 1.0 / config.agent_hz,
+            dt_s,
             trim_state: point.state,
             trim_controls: point.controls,
-            surface_lo,
-            surface_hi,
+            actions,
             state_limits,
         })
     }
@@ -254,51 +257,25 @@ impl Task {
         (self.trim_state, self.trim_controls)
     }
 
-    /// Physical controls (core order) for an action (already validated, clipped here).
+    /// The action mapping (mode, length, names).
+    pub fn actions(&self) -> &Actions {
+        &self.actions
+    }
+
+    /// Physical controls (core order) for a surfaces action (validated, clipped here).
     pub fn controls_for(&self, action: &[f32]) -> [f64; N_CONTROLS] {
-        let mut u = [0.0; N_CONTROLS];
-        for a in 0..N_ACTIONS {
-            let v = f64::from(action[a].clamp(-1.0, 1.0));
-            let (lo, hi) = (self.surface_lo[a], self.surface_hi[a]);
-            u[ACTION_TO_CONTROL[a]] = lo + (v + 1.0) * 0.5 * (hi - lo);
-        }
-        u
+        self.actions.controls_for(action)
     }
 
-    /// The action that commands controls `u` (inverse of [`Task::controls_for`]).
+    /// The surfaces action that commands controls `u` (inverse of [`Task::controls_for`]).
     pub fn action_for(&self, u: &[f64; N_CONTROLS]) -> [f32; N_ACTIONS] {
-        let mut a = [0.0f32; N_ACTIONS];
-        for k in 0..N_ACTIONS {
-            let (lo, hi) = (self.surface_lo[k], self.surface_hi[k]);
-            a[k] = ((u[ACTION_TO_CONTROL[k]] - lo) / (hi - lo) * 2.0 - 1.0).clamp(-1.0, 1.0) as f32;
-        }
-        a
+        self.actions.action_for(u)
     }
 
-    /// Check one action: length [`N_ACTIONS`], all finite. `row` names it in a batch.
-    pub fn check_action(action: &[f32], row: Option<usize>) -> Result<(), TaskError> {
-        if action.len() != N_ACTIONS {
-            return Err(TaskError::Action(format!(
-                "{}: expected {N_ACTIONS} values (elevator, aileron, rudder, throttle), got {}",
-                if row.is_some() {
-                    "actions row"
-                } else {
-                    "action"
-                },
-                action.len()
-            )));
-        }
-        if let Some(k) = action.iter().position(|v| !v.is_finite()) {
-            let at = match row {
-                Some(r) => format!("actions[{r}, {k}]"),
-                None => format!("action[{k}]"),
-            };
-            return Err(TaskError::Action(format!(
-                "{at} ({}) is {}: actions must be finite numbers in [-1, 1]",
-                ACTION_NAMES[k], action[k]
-            )));
-        }
-        Ok(())
+    /// Check one action against the action mode: its length, all finite. `row` names it in
+    /// a batch.
+    pub fn check_action(&self, action: &[f32], row: Option<usize>) -> Result<(), TaskError> {
+        self.actions.check(action, row)
     }
 
     /// A new episode, reset with `rand` (at least [`N_RANDOM`] uniforms in `[0, 1)`).
@@ -309,6 +286,8 @@ impl Task {
             sim,
             goal: Goal::default(),
             prev_action: [0.0; N_ACTIONS],
+            applied: [0.0; N_ACTIONS],
+            autopilot: AutopilotState::default(),
             terms: [0.0; MAX_TERMS],
             reason: Reason::Running,
             steps: 0,
@@ -397,6 +376,7 @@ impl Task {
         ep.sim = sim;
         ep.goal = goal;
         ep.prev_action = self.action_for(&uc);
+        ep.autopilot = AutopilotState::default();
         ep.terms = [0.0; MAX_TERMS];
         ep.reason = Reason::Running;
         ep.steps = 0;
@@ -429,15 +409,29 @@ impl Task {
     /// model error ends the episode ([`Reason::Domain`]) with the last valid state.
     pub fn step(&self, ep: &mut Episode, action: &[f32]) -> StepOutcome {
         let flown = self.begin_step(ep, action).then(|| ep.sim.step(self.dt_s));
-        self.end_step(ep, action, flown)
+        self.end_step(ep, flown)
     }
 
-    /// The first half of [`Task::step`]: set the action's controls; false if they were
-    /// refused (the flight is then not stepped). The batch steps the flights of many
-    /// episodes between the halves ([`acsim::sim::batch::step_all`]).
+    /// The first half of [`Task::step`]: set the controls of the action (surfaces mode) or
+    /// of the autopilot's sample for it (autopilot mode); false if they were refused (the
+    /// flight is then not stepped). The batch steps the flights of many episodes between
+    /// the halves ([`acsim::sim::batch::step_all`]).
     pub fn begin_step(&self, ep: &mut Episode, action: &[f32]) -> bool {
-        // Controls are finite and within the envelope by construction.
-        ep.sim.set_controls(self.controls_for(action)).is_ok()
+        let x = *ep.sim.state();
+        match self
+            .actions
+            .apply(action, &x, &ep.outputs, &mut ep.autopilot)
+        {
+            Some((u, applied)) => {
+                ep.applied = applied;
+                // Controls are finite and within the envelope by construction.
+                ep.sim.set_controls(u).is_ok()
+            }
+            None => {
+                ep.applied = ep.prev_action;
+                false
+            }
+        }
     }
 
     /// The second half of [`Task::step`], given the flight step's result (`None`: the
@@ -445,10 +439,9 @@ impl Task {
     pub fn end_step(
         &self,
         ep: &mut Episode,
-        action: &[f32],
         flown: Option<Result<StepStatus, SimError>>,
     ) -> StepOutcome {
-        self.end_step_with(ep, action, flown, None)
+        self.end_step_with(ep, flown, None)
     }
 
     /// [`Task::end_step`] with the model's derivative at the new state when the batch
@@ -456,7 +449,6 @@ impl Task {
     pub fn end_step_with(
         &self,
         ep: &mut Episode,
-        action: &[f32],
         flown: Option<Result<StepStatus, SimError>>,
         end: Option<EndDerivatives>,
     ) -> StepOutcome {
@@ -480,17 +472,14 @@ impl Task {
                 reason = Reason::Envelope;
             }
         }
-        let mut clipped = [0.0f32; N_ACTIONS];
-        for (c, a) in clipped.iter_mut().zip(action) {
-            *c = a.clamp(-1.0, 1.0);
-        }
-        let dact: f64 = clipped
+        let applied = ep.applied;
+        let dact: f64 = applied
             .iter()
             .zip(&ep.prev_action)
             .map(|(a, b)| f64::from((a - b).abs()))
             .sum::<f64>()
             / N_ACTIONS as f64;
-        ep.prev_action = clipped;
+        ep.prev_action = applied;
 
         let def = self.def;
         let trim_vt_fps = self.trim_state[idx::VT];
@@ -623,7 +612,7 @@ pub(crate) fn test_rand(seed: u64) -> Vec<f64> {
 mod tests {
     use super::test_rand as rand;
     use super::*;
-    use crate::config::MAX_TARGET;
+    use crate::config::{ActionMode, MAX_TARGET};
 
     #[test]
     fn names_match_lengths() {
@@ -688,8 +677,67 @@ mod tests {
 
     #[test]
     fn bad_actions_are_rejected() {
-        assert!(Task::check_action(&[0.0, f32::NAN, 0.0, 0.0], None).is_err());
-        assert!(Task::check_action(&[0.0; 3], None).is_err());
-        assert!(Task::check_action(&[2.0, -5.0, 0.0, 1.0], None).is_ok());
+        let task = Task::new(TaskKind::AltitudeHold, TaskConfig::default()).unwrap();
+        assert!(task.check_action(&[0.0, f32::NAN, 0.0, 0.0], None).is_err());
+        assert!(task.check_action(&[0.0; 3], None).is_err());
+        assert!(task.check_action(&[2.0, -5.0, 0.0, 1.0], None).is_ok());
+        let autopilot = Task::new(
+            TaskKind::AltitudeHold,
+            TaskConfig {
+                action_mode: ActionMode::Autopilot,
+                ..TaskConfig::default()
+            },
+        )
+        .unwrap();
+        assert!(autopilot.check_action(&[0.0; 4], None).is_err());
+        assert!(autopilot
+            .check_action(&[0.0, f32::INFINITY, 0.0], None)
+            .is_err());
+        assert!(autopilot.check_action(&[0.5, -2.0, 0.0], None).is_ok());
+    }
+
+    /// Autopilot mode: a zero action holds the current altitude, heading and airspeed (the
+    /// autopilot at its trim holds the trim); a climb command climbs; the info row's controls
+    /// are the autopilot's, not the action.
+    #[test]
+    fn autopilot_mode_flies_the_commands() {
+        let config = TaskConfig {
+            action_mode: ActionMode::Autopilot,
+            reset_noise_scale: 0.0,
+            ..TaskConfig::default()
+        };
+        let task = Task::new(TaskKind::HeadingHold, config).unwrap();
+        assert_eq!(task.actions().len(), 3);
+        let fly = |a: [f32; 3], steps: usize| {
+            let mut ep = task.new_episode(&rand(3), &Overrides::default()).unwrap();
+            for _ in 0..steps {
+                assert!(!task.step(&mut ep, &a).terminated);
+            }
+            *ep.sim().state()
+        };
+        let x0 = task.trim_point().0;
+        let hold = fly([0.0; 3], 100);
+        assert!(
+            (hold[idx::ALT] - x0[idx::ALT]).abs() < 20.0,
+            "{}",
+            hold[idx::ALT]
+        );
+        assert!(
+            (hold[idx::VT] - x0[idx::VT]).abs() < 5.0,
+            "{}",
+            hold[idx::VT]
+        );
+        let climb = fly([0.5, 0.0, 0.0], 100);
+        assert!(
+            climb[idx::ALT] > x0[idx::ALT] + 200.0,
+            "{}",
+            climb[idx::ALT]
+        );
+        let turn = fly([0.0, 0.5, 0.0], 100);
+        assert!(
+            turn[idx::PSI].to_degrees() > 20.0,
+            "{}",
+            turn[idx::PSI].to_degrees()
+        );
     }
 }

@@ -9,6 +9,7 @@
 //! [`batch`], their settings and errors in [`config`].
 #![warn(missing_docs)]
 
+pub mod action;
 pub mod autopilot;
 pub mod batch;
 pub mod config;
@@ -51,6 +52,20 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     )?;
     m.add("N_RANDOM", config::N_RANDOM)?;
     m.add("N_ACTIONS", config::N_ACTIONS)?;
+    m.add(
+        "ACTION_MODES",
+        config::ACTION_MODES
+            .map(|r| (r.name, r.description))
+            .to_vec(),
+    )?;
+    m.add(
+        "AUTOPILOT_ACTION_NAMES",
+        config::AUTOPILOT_ACTION_NAMES.to_vec(),
+    )?;
+    m.add(
+        "AUTOPILOT_COMMAND_RANGE",
+        config::AUTOPILOT_COMMAND_RANGE.to_vec(),
+    )?;
     m.add("OBS_CLIP", config::OBS_CLIP)?;
     m.add("TERMINATION_REASONS", config::REASON_NAMES.to_vec())?;
     m.add("HAS_RERUN", recorder::AVAILABLE)?;
@@ -64,6 +79,7 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
         d.set_item("trim_alt_ft", c.trim_alt_ft)?;
         d.set_item("reset_noise_scale", c.reset_noise_scale)?;
         d.set_item("actuators", c.actuators)?;
+        d.set_item("action_mode", c.action_mode.name())?;
         m.add("ENV_DEFAULTS", d)?;
     }
     {

@@ -18,6 +18,9 @@ OUTPUT_NAMES: list[str]
 STATE_UNITS: list[str]
 N_RANDOM: int
 N_ACTIONS: int
+ACTION_MODES: list[tuple[str, str]]
+AUTOPILOT_ACTION_NAMES: list[str]
+AUTOPILOT_COMMAND_RANGE: list[float]
 OBS_CLIP: float
 TERMINATION_REASONS: list[str]
 HAS_RERUN: bool
@@ -25,6 +28,9 @@ INFO_OFFSETS: dict[str, int]
 ENV_DEFAULTS: dict[str, Any]
 __version__: str
 __all__ = [
+    "ACTION_MODES",
+    "AUTOPILOT_ACTION_NAMES",
+    "AUTOPILOT_COMMAND_RANGE",
     "Autopilot",
     "CONTROL_NAMES",
     "ENV_DEFAULTS",
@@ -213,6 +219,7 @@ class Task:
         trim_alt_ft: float = ...,
         reset_noise_scale: float = ...,
         actuators: bool = ...,
+        action_mode: str = "surfaces",
     ) -> Task: ...
     def reset(self, rand: _F64, options: Optional[dict[str, Any]] = None) -> tuple[_F32, dict[str, Any]]: ...
     def step(self, action: _F32) -> tuple[_F32, float, bool, dict[str, Any]]: ...
@@ -229,6 +236,10 @@ class Task:
     def trim_controls(self) -> _F64: ...
     @property
     def trim_action(self) -> _F32: ...
+    @property
+    def action_mode(self) -> str: ...
+    @property
+    def action_names(self) -> list[str]: ...
     @property
     def steps(self) -> int: ...
 
@@ -248,6 +259,7 @@ class TaskBatch:
         trim_alt_ft: float = ...,
         reset_noise_scale: float = ...,
         actuators: bool = ...,
+        action_mode: str = "surfaces",
         simd: Optional[str] = None,
     ) -> TaskBatch: ...
     @property
@@ -276,6 +288,12 @@ class TaskBatch:
     def trim_state(self) -> _F64: ...
     @property
     def trim_controls(self) -> _F64: ...
+    @property
+    def trim_action(self) -> _F32: ...
+    @property
+    def action_mode(self) -> str: ...
+    @property
+    def action_names(self) -> list[str]: ...
     @property
     def dt_s(self) -> float: ...
     @property

@@ -7,6 +7,10 @@ and throttle commands to the env's normalized actions (the inverse of the action
 ``env.action_for``). It works with a single env and with the native vector env (one
 controller per sub-env); a controller resets itself when its episode starts (``t_s == 0``).
 
+With ``action_mode="autopilot"`` the env runs the same autopilot itself: the policy then
+returns the commands below as that mode's action (offsets from the current altitude,
+heading and airspeed over ``acsim._core.AUTOPILOT_COMMAND_RANGE``, clipped to ±1).
+
 Commands per task (from ``info["target"]``):
 
 * altitude hold: the target altitude and airspeed; the heading at the episode's start;
@@ -47,6 +51,9 @@ class AutopilotPolicy:
         self._engine = engine
         self.num_envs = int(getattr(base, "num_envs", 1))
         self._vector = hasattr(base, "_batch")
+        self._command_mode = getattr(base, "action_mode", "surfaces") == "autopilot"
+        self._n_actions = len(getattr(base, "action_names", range(_core.N_ACTIONS)))
+        self._range = np.asarray(_core.AUTOPILOT_COMMAND_RANGE)
         self._trim_vt = float(engine.trim_state[0])
         self._autopilots = [
             _core.Autopilot(engine.trim_state, engine.trim_controls, engine.dt_s)
@@ -60,7 +67,7 @@ class AutopilotPolicy:
     def __call__(self, obs: np.ndarray, info: dict[str, Any]) -> np.ndarray:
         if not self._vector:
             return self._act(0, float(info["t_s"]), info["state"], info["outputs"], info["target"])
-        out = np.empty((self.num_envs, _core.N_ACTIONS), dtype=np.float32)
+        out = np.empty((self.num_envs, self._n_actions), dtype=np.float32)
         for i in range(self.num_envs):
             out[i] = self._act(
                 i, float(info["t_s"][i]), info["state"][i], info["outputs"][i], info["target"][i]
@@ -74,6 +81,10 @@ class AutopilotPolicy:
             ap.reset()
             self._heading0[i] = math.degrees(x[5])
         alt, heading, vt = self._commands(i, x, target)
+        if self._command_mode:
+            dpsi = (heading - math.degrees(x[5]) + 180.0) % 360.0 - 180.0
+            offsets = np.array([alt - x[11], dpsi, vt - x[0]]) / self._range
+            return np.clip(offsets, -1.0, 1.0).astype(np.float32)
         u = ap.step(x, float(y[0]), alt, heading, vt)
         return self._engine.action_for(u)
 

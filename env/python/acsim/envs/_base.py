@@ -50,7 +50,7 @@ def _settings(args: dict[str, Any]) -> dict[str, Any]:
     return out
 
 
-def _as_action(action: Any, shape: tuple[int, ...], what: str) -> np.ndarray:
+def _as_action(action: Any, shape: tuple[int, ...], what: str, names: list[str]) -> np.ndarray:
     """The action as a C-contiguous float32 array of ``shape``, or a clear ``ValueError``."""
     try:
         a = np.asarray(action, dtype=np.float32)
@@ -58,7 +58,7 @@ def _as_action(action: Any, shape: tuple[int, ...], what: str) -> np.ndarray:
         raise ValueError(f"{what} must be an array of numbers with shape {shape}: {e}") from None
     if a.shape != shape:
         raise ValueError(
-            f"{what} must have shape {shape} (elevator, aileron, rudder, throttle), "
+            f"{what} must have shape {shape} ({', '.join(names)}), "
             f"got {a.shape}"
         )
     return np.ascontiguousarray(a)
@@ -88,6 +88,7 @@ class F16Env(gym.Env[np.ndarray, np.ndarray]):
         trim_alt_ft: float = _D["trim_alt_ft"],
         reset_noise_scale: float = _D["reset_noise_scale"],
         actuators: bool = _D["actuators"],
+        action_mode: str = _D["action_mode"],
         randomize: Optional[RandomizeSpec] = None,
         rrd_path: Optional[str] = None,
     ) -> None:
@@ -101,7 +102,12 @@ class F16Env(gym.Env[np.ndarray, np.ndarray]):
         self.observation_space = spaces.Box(
             -_core.OBS_CLIP, _core.OBS_CLIP, (len(self.obs_names),), np.float32
         )
-        self.action_space = spaces.Box(-1.0, 1.0, (_core.N_ACTIONS,), np.float32)
+        #: How an action flies the aircraft: ``"surfaces"`` or ``"autopilot"``.
+        self.action_mode: str = self._task.action_mode
+        #: Names of the action's entries, in order.
+        self.action_names: list[str] = self._task.action_names
+        self._action_shape = (len(self.action_names),)
+        self.action_space = spaces.Box(-1.0, 1.0, self._action_shape, np.float32)
         self._rrd_path = rrd_path or os.path.join(
             "acsim_recordings", f"{type(self).__name__}-{os.getpid()}-{id(self):x}-{{episode:04d}}.rrd"
         )
@@ -111,7 +117,8 @@ class F16Env(gym.Env[np.ndarray, np.ndarray]):
 
     @property
     def trim_action(self) -> np.ndarray:
-        """The action (float32, 4) that holds the trimmed starting condition."""
+        """The action (float32) that holds the trimmed starting condition: the trimmed
+        controls (``"surfaces"``), zero command offsets (``"autopilot"``)."""
         return self._task.trim_action
 
     @property
@@ -150,10 +157,10 @@ class F16Env(gym.Env[np.ndarray, np.ndarray]):
         if not (
             type(action) is np.ndarray
             and action.dtype == np.float32
-            and action.shape == (4,)
+            and action.shape == self._action_shape
             and action.flags.c_contiguous
         ):
-            action = _as_action(action, (_core.N_ACTIONS,), "action")
+            action = _as_action(action, self._action_shape, "action", self.action_names)
         obs, reward, terminated, info = self._task.step(action)
         if self.render_mode == "rgb_array":
             self._track.append((info["state"][9], info["state"][10]))
@@ -216,6 +223,7 @@ class F16VectorEnv(VectorEnv[np.ndarray, np.ndarray, np.ndarray]):
         trim_alt_ft: float = _D["trim_alt_ft"],
         reset_noise_scale: float = _D["reset_noise_scale"],
         actuators: bool = _D["actuators"],
+        action_mode: str = _D["action_mode"],
         randomize: Optional[RandomizeSpec] = None,
         simd: Optional[str] = None,
     ) -> None:
@@ -262,7 +270,14 @@ class F16VectorEnv(VectorEnv[np.ndarray, np.ndarray, np.ndarray]):
         self.single_observation_space = spaces.Box(
             -_core.OBS_CLIP, _core.OBS_CLIP, (self._obs_len,), np.float32
         )
-        self.single_action_space = spaces.Box(-1.0, 1.0, (_core.N_ACTIONS,), np.float32)
+        #: How an action flies the aircraft: ``"surfaces"`` or ``"autopilot"``.
+        self.action_mode: str = self._batch.action_mode
+        #: Names of an action's entries, in order.
+        self.action_names: list[str] = self._batch.action_names
+        self._action_shape = (self.num_envs, len(self.action_names))
+        self.single_action_space = spaces.Box(
+            -1.0, 1.0, (len(self.action_names),), np.float32
+        )
         self.observation_space = batch_space(self.single_observation_space, self.num_envs)
         self.action_space = batch_space(self.single_action_space, self.num_envs)
         self._prev_done = np.zeros(self.num_envs, dtype=np.bool_)
@@ -362,10 +377,10 @@ class F16VectorEnv(VectorEnv[np.ndarray, np.ndarray, np.ndarray]):
         if not (
             type(actions) is np.ndarray
             and actions.dtype == np.float32
-            and actions.shape == (n, 4)
+            and actions.shape == self._action_shape
             and actions.flags.c_contiguous
         ):
-            actions = _as_action(actions, (n, _core.N_ACTIONS), "actions")
+            actions = _as_action(actions, self._action_shape, "actions", self.action_names)
         if not self._was_reset:
             raise gym.error.ResetNeeded("call reset() before step()")
         rand, per_row = self._draw(np.flatnonzero(self._prev_done))

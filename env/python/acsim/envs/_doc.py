@@ -23,7 +23,7 @@ DEFAULTS: dict[str, Any] = dict(_core.ENV_DEFAULTS)
 ACTION_SPACE = """
     ## Action Space
 
-    ``Box(-1, 1, (4,), float32)``, scaled linearly to the surface ranges of the book's data
+    ``action_mode="surfaces"`` (the default): ``Box(-1, 1, (4,), float32)``, scaled linearly to the surface ranges of the book's data
     envelope (Stevens & Lewis, 3rd ed., App. A) and held for one agent step. Values outside
     [-1, 1] are clipped; NaN/Inf or a wrong shape raise ``ValueError``. The actions are
     *commands*: with ``actuators=True`` (the default) the elevator, aileron and rudder move
@@ -38,7 +38,24 @@ ACTION_SPACE = """
     | 1   | aileron  | -21.5    | +21.5    | deg  | positive rolls **left**           |
     | 2   | rudder   | -30      | +30      | deg  | positive yaws **left**            |
     | 3   | throttle | 0        | 1        | 1    | throttle lever position           |
-"""
+
+    ``action_mode="autopilot"`` (hierarchical control): ``Box(-1, 1, (3,), float32)``,
+    commands to the classical autopilot (``acsim.Autopilot``: pitch-rate CAS with altitude,
+    heading and airspeed hold and a yaw damper, ``docs/autopilot.md``), which flies the
+    surfaces above — through the same servos — and is sampled once per agent step. Each action
+    entry is the offset of a command from the aircraft's current value, linear in the action
+    (clipped to [-1, 1]); zeros hold the current altitude, heading and airspeed. The
+    autopilot's integrators start from zero at every reset. The observation entries
+    ``prev_*`` and the smoothness reward then see the surfaces the autopilot commanded
+    (normalized as the surfaces actions), so they mean the same in both modes;
+    ``info["controls"]`` has the autopilot's commands.
+
+    | Num | Action      | -1 / +1          | Unit | Command                               |
+    |-----|-------------|------------------|------|---------------------------------------|
+    | 0   | alt_cmd     | -{r[0]:g} / +{r[0]:g} | ft   | altitude = current altitude + action × {r[0]:g} |
+    | 1   | heading_cmd | -{r[1]:g} / +{r[1]:g} | deg  | heading = current heading + action × {r[1]:g} (wrapped) |
+    | 2   | vt_cmd      | -{r[2]:g} / +{r[2]:g} | ft/s | true airspeed = current + action × {r[2]:g} |
+""".format(r=_core.AUTOPILOT_COMMAND_RANGE)
 
 COMMON_OBS = """
     | Num | Observation     | Physical quantity (unit)                 | Normalization           |
@@ -54,10 +71,10 @@ COMMON_OBS = """
     | 8   | r               | body yaw rate (rad/s)                    | ÷ 0.5                   |
     | 9   | h_dot           | climb rate (ft/s)                        | ÷ 100                   |
     | 10  | power           | engine power (%)                         | ÷ 100                   |
-    | 11  | prev_elevator   | previous action 0                        | —                       |
-    | 12  | prev_aileron    | previous action 1                        | —                       |
-    | 13  | prev_rudder     | previous action 2                        | —                       |
-    | 14  | prev_throttle   | previous action 3                        | —                       |"""
+    | 11  | prev_elevator   | previous elevator action (surfaces action 0) | —                   |
+    | 12  | prev_aileron    | previous aileron action (surfaces action 1)  | —                   |
+    | 13  | prev_rudder     | previous rudder action (surfaces action 2)   | —                   |
+    | 14  | prev_throttle   | previous throttle action (surfaces action 3) | —                   |"""
 
 INFO = """
     ## Info
@@ -93,7 +110,7 @@ ARGUMENTS = """
 
     ``gymnasium.make("{id}", render_mode=None, agent_hz={agent_hz!r}, sim_hz={sim_hz!r}, xcg={xcg!r},
     trim_vt_fps={trim_vt_fps!r}, trim_alt_ft={trim_alt_ft!r}, reset_noise_scale={reset_noise_scale!r}, actuators={actuators!r},
-    randomize=None, rrd_path=None)``
+    action_mode={action_mode!r}, randomize=None, rrd_path=None)``
 
     | Parameter           | Default  | Description                                                  |
     |---------------------|----------|--------------------------------------------------------------|
@@ -105,6 +122,7 @@ ARGUMENTS = """
     | trim_alt_ft         | {trim_alt_ft!r:<8} | altitude of the trimmed starting condition, ft               |
     | reset_noise_scale   | {reset_noise_scale!r:<8} | scale of all reset perturbations (0: start exactly at trim, fixed targets) |
     | actuators           | {actuators!r:<8} | fly the book's surface servos (lag 1/20.2 s, rate and position limits); ``False``: the surfaces follow the actions instantly |
+    | action_mode         | {action_mode!r:<8} | ``"surfaces"``: the actions are the surfaces and throttle; ``"autopilot"``: altitude, heading and airspeed commands flown by the classical autopilot (Action Space) |
     | randomize           | None     | domain randomization: a dict of distributions shaped like the reset options (``{{"wind_ned_fps": [(-30, 30), (-30, 30), 0.0], "turbulence": ["none", "light"], "state": {{"vt_fps": (450, 550)}}}}``) or a callable ``f(np_random) -> options``, drawn at every reset (autoresets included) from ``np_random``; see ``acsim.envs.randomize`` |
     | rrd_path            | None     | ``"rerun"`` mode: file name template with ``{{episode}}`` (default ``acsim_recordings/<Env>-<pid>-<id>-{{episode:04d}}.rrd``) |
 
