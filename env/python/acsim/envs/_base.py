@@ -425,6 +425,12 @@ class F16VectorEnv(VectorEnv[np.ndarray, np.ndarray, np.ndarray]):
             frames.append(render_frame(self._task_name, info, [(row[10], row[11])]))
         return tuple(frames)
 
+    @property
+    def trim_action(self) -> np.ndarray:
+        """The single action (float32) that holds the trimmed starting condition (the single
+        env's ``trim_action``)."""
+        return self._batch.trim_action
+
     def states(self) -> np.ndarray:
         """Current states of all envs, one row each (13, core units; ``acsim.STATE_NAMES``)."""
         return self._batch.states()
