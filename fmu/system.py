@@ -28,6 +28,8 @@ import argparse
 import re
 import shutil
 import tempfile
+import xml.etree.ElementTree as ET
+import zipfile
 from pathlib import Path
 
 import numpy as np
@@ -145,10 +147,50 @@ def build(f16_fmu: Path, autopilot_fmu: Path, out: Path, stop_time_s: float = ST
     work = Path(tempfile.mkdtemp(prefix="acsim-container-"))
     try:
         create_container_fmu(config, work, work / out.name)
+        complete_model_structure(work / out.name)
         shutil.move(str(work / out.name), out)
     finally:
         shutil.rmtree(work, ignore_errors=True)
     return out
+
+
+def model_structure(description_xml: str) -> str:
+    """The ``<ModelStructure>`` of a Co-Simulation model description: every output in
+    ``Outputs``, and in ``InitialUnknowns`` every output with ``initial`` calculated or
+    approx (FMI 2.0 Sec. 2.2.8). No ``dependencies`` attributes: each unknown may depend on
+    every known, which is what the container's outputs do (they are its components' outputs
+    after a Jacobi step)."""
+    root = ET.fromstring(description_xml)
+    outputs, initial = [], []
+    for index, v in enumerate(root.iter("ScalarVariable"), start=1):
+        if v.get("causality") == "output":
+            outputs.append(index)
+            if v.get("initial", "calculated") in ("calculated", "approx"):
+                initial.append(index)
+    lines = ["  <ModelStructure>", "    <Outputs>"]
+    lines += [f'      <Unknown index="{i}"/>' for i in outputs]
+    lines += ["    </Outputs>", "    <InitialUnknowns>"]
+    lines += [f'      <Unknown index="{i}"/>' for i in initial]
+    lines += ["    </InitialUnknowns>", "  </ModelStructure>"]
+    return "\n".join(lines)
+
+
+def complete_model_structure(fmu: Path) -> None:
+    """Replace the empty ``<ModelStructure/>`` fmpy 0.3.32's container builder writes (which a
+    strict importer refuses: 36 outputs, 0 in the model structure) with the complete one."""
+    fmu = Path(fmu)
+    with zipfile.ZipFile(fmu) as z:
+        entries = [(info, z.read(info)) for info in z.infolist()]
+    text = next(data for info, data in entries if info.filename == "modelDescription.xml").decode()
+    empty = re.search(r"[ \t]*<ModelStructure\s*/>|[ \t]*<ModelStructure>\s*</ModelStructure>", text)
+    if empty is None:
+        raise ValueError(f"{fmu}: expected an empty <ModelStructure/> from fmpy's container builder")
+    text = text[: empty.start()] + model_structure(text) + text[empty.end() :]
+    tmp = fmu.with_suffix(".tmp")
+    with zipfile.ZipFile(tmp, "w", zipfile.ZIP_DEFLATED) as z:
+        for info, data in entries:
+            z.writestr(info, text.encode() if info.filename == "modelDescription.xml" else data)
+    tmp.replace(fmu)
 
 
 def read_commands(path: Path) -> np.ndarray:

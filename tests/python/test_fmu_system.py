@@ -1,7 +1,9 @@
 """The F16Autopilot system model (issue 8): `F16.fmu` + `Autopilot.fmu` composed with fmpy's
 container-FMU builder, built and run here, against the core's closed-loop reference.
 
-- both component FMUs pass `fmpy validate` and `fmutool -check`;
+- every FMU `make fmu` writes (the components, the other models and the F16Autopilot
+  container) passes `fmpy validate` and `fmutool -check`; the container's ModelStructure
+  lists every output (fmpy's builder leaves it empty, which strict importers refuse);
 - the container is built from the packaged FMUs (`fmu/system.py`) and flown with one
   `fmpy.simulate_fmu` call through the demo command sequence (climb 2000 ft, turn 90°,
   speed up 100 ft/s; `demo/autopilot_commands.csv`);
@@ -88,6 +90,28 @@ def test_components_pass_fmpy_validate_and_fmutool_check(fmu: Path) -> None:
     assert out.returncode == 0, text
     assert "No semantic error against the FMI-2 standard." in text, text
     assert "ERROR" not in text, text
+
+
+MADE_FMUS = sorted(FMU_DIR.glob("*.fmu"))
+
+
+@pytest.mark.parametrize("fmu", MADE_FMUS, ids=[f.stem for f in MADE_FMUS])
+def test_every_fmu_make_fmu_writes_passes_fmpy_validate_and_fmutool_check(fmu: Path) -> None:
+    test_components_pass_fmpy_validate_and_fmutool_check(fmu)
+
+
+def test_make_fmu_wrote_the_container_and_its_components() -> None:
+    names = {f.name for f in MADE_FMUS}
+    assert {"F16.fmu", "F16Round.fmu", "Transport.fmu", "Autopilot.fmu", "F16Autopilot.fmu"} <= names
+
+
+def test_container_model_structure_lists_every_output(container: Path) -> None:
+    assert validate_fmu(str(container)) == []
+    md = read_model_description(str(container))
+    outputs = [v for v in md.modelVariables if v.causality == "output"]
+    assert len(outputs) == 36
+    assert [u.variable for u in md.outputs] == outputs
+    assert [u.variable for u in md.initialUnknowns] == outputs
 
 
 def test_container_declares_the_commands_parameters_and_outputs(container: Path) -> None:

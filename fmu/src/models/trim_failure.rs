@@ -1,6 +1,7 @@
-//! A failed trim in the FMU's words. The core's [`TrimError`] names the CLI's remedy (the
-//! `--allow-extrapolation` flag) where the equilibrium lies outside the data envelope; an FMU
-//! has no such flag, so the message names the FMU parameters that move the trim instead.
+//! A failed trim in the FMU's words. The core's [`TrimError`] names no remedy (each face words
+//! its own: the CLI offers `--allow-extrapolation` where the equilibrium lies outside the data
+//! envelope); an FMU has no such flag, so its message names the FMU parameters that move the
+//! trim.
 
 use acsim::trim::TrimError;
 
