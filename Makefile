@@ -20,7 +20,7 @@ export RERUN_ANALYTICS := 0
 FMU_DIR := $(TARGET_DIR)/fmu
 FMU := $(FMU_DIR)/F16.fmu
 
-.PHONY: help venv build wheel fmu model-description libclang demo test lint cargo-test pytest bench clean
+.PHONY: help venv build wheel fmu model-description libclang demo test lint cargo-test pytest pytest-rl rl-venv train bench clean
 
 help:
 	@echo "make demo   - build, trim the F-16 and fly the demo scenario (CSV, PNG, .rrd in $(OUT)/)"
@@ -29,6 +29,8 @@ help:
 	@echo "make bench  - benchmarks: core, analysis, recording, FMU DoStep (criterion + fmpy script)"
 	@echo "make venv   - the project's Python environment ($(VENV), pinned by requirements.txt)"
 	@echo "make wheel  - build the Python package (env/) and install it into $(VENV)"
+	@echo "make rl-venv - the RL learners' environment ($(VENV_RL): torch, SB3, RLlib; requirements-rl.txt)"
+	@echo "make train  - the reference training runs (acsim.ppo on every task, SB3 and RLlib on AltitudeHold)"
 
 $(VENV)/.installed: requirements.txt
 	$(PYTHON) -m venv $(VENV)
@@ -47,6 +49,21 @@ $(VENV)/.acsim-wheel: $(VENV)/.installed $(ENV_SRC)
 	touch $@
 
 wheel: $(VENV)/.acsim-wheel
+
+# The RL learners (torch, stable-baselines3, RLlib) in their own venv: RLlib pins Gymnasium
+# 1.2.x, so this is also where the package is tested under Gymnasium 1.2 (.venv has 1.4).
+VENV_RL := .venv-rl
+PY_RL := $(VENV_RL)/bin/python
+$(VENV_RL)/.installed: requirements-rl.txt
+	$(PYTHON) -m venv $(VENV_RL)
+	$(VENV_RL)/bin/pip install --quiet --disable-pip-version-check -r requirements-rl.txt
+	touch $@
+
+$(VENV_RL)/.acsim-wheel: $(VENV_RL)/.installed $(VENV)/.acsim-wheel
+	$(VENV_RL)/bin/pip install --quiet --disable-pip-version-check --force-reinstall --no-deps $(TARGET_DIR)/wheels/acsim-*.whl
+	touch $@
+
+rl-venv: $(VENV_RL)/.acsim-wheel
 
 # The CLI and the FMU library in one cargo invocation: one feature resolution, so the rerun
 # dependency tree is compiled once for both.
@@ -106,7 +123,7 @@ demo: build venv fmu
 	@echo "  $(OUT)/fmu_vs_native.png, fmu_flight.{csv,rrd}   the same flight through $(FMU) under fmpy"
 	@echo "  $(OUT)/autopilot.{csv,png,rrd}   the autopilot's command sequence through $(FMU_DIR)/F16Autopilot.fmu"
 
-test: lint cargo-test pytest
+test: lint cargo-test pytest pytest-rl
 
 lint: libclang
 	python3 tools/check_layers.py
@@ -120,6 +137,23 @@ pytest: demo $(VENV)/.acsim-wheel
 	$(PY) -m pytest -q tests/python
 	ACSIM_RRD=$(OUT)/fmu_flight.rrd ACSIM_CSV=$(OUT)/fmu_flight.csv $(PY) -m pytest -q tests/python/test_rrd.py
 	$(PY) -m mypy.stubtest acsim._core
+
+# The RL adapters and learners (tests/rl), and the env tests again under Gymnasium 1.2.x.
+pytest-rl: $(VENV_RL)/.acsim-wheel
+	ACSIM_RL_REQUIRED=1 RAY_USAGE_STATS_ENABLED=0 $(PY_RL) -m pytest -q tests/rl
+	$(PY_RL) -m pytest -q tests/python/test_env_*.py
+
+# Reference training runs (README "Training"): three seeds each, 60 s per seed for acsim.ppo,
+# 300 s for SB3 and RLlib; CSV, PNG, checkpoints, .rrd and summary.json in $(TRAIN_OUT)/.
+TRAIN_OUT := train_out
+train: $(VENV_RL)/.acsim-wheel
+	for task in altitude_hold heading_hold attitude_tracking waypoints; do \
+	    for mode in surfaces autopilot; do \
+	        $(PY_RL) -m acsim.train --learner ppo --task $$task --action-mode $$mode --seeds 0 1 2 --seconds 60 --out $(TRAIN_OUT); \
+	    done; \
+	done
+	$(PY_RL) -m acsim.train --learner sb3 --task altitude_hold --seeds 0 1 2 --seconds 300 --out $(TRAIN_OUT)
+	RAY_USAGE_STATS_ENABLED=0 $(PY_RL) -m acsim.train --learner rllib --task altitude_hold --seeds 0 1 2 --seconds 300 --out $(TRAIN_OUT)
 
 bench: fmu build venv $(VENV)/.acsim-wheel
 	$(CARGO) bench --bench core --bench analysis --bench earth --bench batch

@@ -28,20 +28,3 @@ def test_cem_improves_the_return():
     assert len(history) == 11
     # From the trim-hold policy (no feedback) to one that flies to the target altitude.
     assert max(history[-3:]) > history[0] + 15.0, history
-
-
-def test_sb3_adapter():
-    pytest.importorskip("stable_baselines3")
-    from stable_baselines3.common.env_checker import check_env  # noqa: F401
-    from stable_baselines3.common.vec_env import VecEnv
-
-    mod = load("sb3_adapter")
-    env = mod.AcsimVecEnv("acsim/F16AltitudeHold-v0", 3, seed=0, max_episode_steps=4)
-    assert isinstance(env, VecEnv)
-    obs = env.reset()
-    assert obs.shape == (3, 16)
-    for _ in range(4):
-        env.step_async(np.zeros((3, 4), np.float32))
-        obs, rew, done, infos = env.step_wait()
-    assert done.all() and all("terminal_observation" in i for i in infos)
-    assert all(i["TimeLimit.truncated"] for i in infos)

@@ -238,3 +238,29 @@ def test_gravity_matches_the_cli():
     assert acsim.gravity(90.0, 0.0)["g_prime_fps2"] > acsim.gravity(0.0, 0.0)["g_prime_fps2"]
     with pytest.raises(ValueError, match="lat"):
         acsim.gravity(100.0, 0.0)
+
+
+def test_rerun_recordings_default_to_the_temp_dir_not_the_cwd(tmp_path, monkeypatch):
+    """render_mode="rerun" without rrd_path (and Gymnasium's check_env on it) writes nothing
+    into the working directory: the recordings go to tempfile.gettempdir()/acsim_recordings."""
+    import tempfile
+    import warnings
+
+    from gymnasium.utils.env_checker import check_env
+
+    assert acsim.HAS_RERUN, "the wheel must include the rerun recorder (env feature `rerun`)"
+    cwd, tmp = tmp_path / "cwd", tmp_path / "tmp"
+    cwd.mkdir()
+    tmp.mkdir()
+    monkeypatch.chdir(cwd)
+    monkeypatch.setattr(tempfile, "tempdir", str(tmp))  # what tempfile.gettempdir() returns
+    env = gym.make(ALT, render_mode="rerun")
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        check_env(env.unwrapped)
+    env.reset(seed=0)
+    env.step(env.unwrapped.trim_action)
+    env.close()
+    assert list(cwd.iterdir()) == []
+    files = sorted((tmp / "acsim_recordings").iterdir())
+    assert files and all(f.suffix == ".rrd" and f.stat().st_size > 0 for f in files), files

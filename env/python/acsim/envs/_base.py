@@ -11,6 +11,7 @@ documentation (a :class:`~acsim.envs._doc.TaskDoc`), which binds their classes t
 from __future__ import annotations
 
 import os
+import tempfile
 from typing import Any, ClassVar, Optional, SupportsFloat, Union
 
 import gymnasium as gym
@@ -108,8 +109,11 @@ class F16Env(gym.Env[np.ndarray, np.ndarray]):
         self.action_names: list[str] = self._task.action_names
         self._action_shape = (len(self.action_names),)
         self.action_space = spaces.Box(-1.0, 1.0, self._action_shape, np.float32)
+        # Without a path the recordings go to the temporary directory, never the caller's cwd.
         self._rrd_path = rrd_path or os.path.join(
-            "acsim_recordings", f"{type(self).__name__}-{os.getpid()}-{id(self):x}-{{episode:04d}}.rrd"
+            tempfile.gettempdir(),
+            "acsim_recordings",
+            f"{type(self).__name__}-{os.getpid()}-{id(self):x}-{{episode:04d}}.rrd",
         )
         self._episode = -1
         self._track: list[tuple[float, float]] = []

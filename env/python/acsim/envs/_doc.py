@@ -124,7 +124,7 @@ ARGUMENTS = """
     | actuators           | {actuators!r:<8} | fly the book's surface servos (lag 1/20.2 s, rate and position limits); ``False``: the surfaces follow the actions instantly |
     | action_mode         | {action_mode!r:<8} | ``"surfaces"``: the actions are the surfaces and throttle; ``"autopilot"``: altitude, heading and airspeed commands flown by the classical autopilot (Action Space) |
     | randomize           | None     | domain randomization: a dict of distributions shaped like the reset options (``{{"wind_ned_fps": [(-30, 30), (-30, 30), 0.0], "turbulence": ["none", "light"], "state": {{"vt_fps": (450, 550)}}}}``) or a callable ``f(np_random) -> options``, drawn at every reset (autoresets included) from ``np_random``; see ``acsim.envs.randomize`` |
-    | rrd_path            | None     | ``"rerun"`` mode: file name template with ``{{episode}}`` (default ``acsim_recordings/<Env>-<pid>-<id>-{{episode:04d}}.rrd``) |
+    | rrd_path            | None     | ``"rerun"`` mode: file name template with ``{{episode}}`` (default ``<tempdir>/acsim_recordings/<Env>-<pid>-<id>-{{episode:04d}}.rrd``, ``<tempdir>`` = ``tempfile.gettempdir()``: nothing is written into the working directory) |
 
     ``reset(options=...)`` overrides the sampled initial condition and targets:
     ``{{"state": {{"alt_ft": 12000.0, ...}}, "controls": {{"throttle": 0.2}}, "target": {{...}}}}``
