@@ -13,7 +13,7 @@ fn scratch(name: &str) -> PathBuf {
 
 #[test]
 fn the_demo_commands_are_flown_to_their_targets() {
-    let root = PathBuf::from(env!("CARGO_MANIFEST_DIR"));
+    let root = PathBuf::from(common::manifest_dir());
     let commands = root.join("demo/autopilot_commands.csv");
     let csv = scratch("ap.csv");
     succeeds(&[

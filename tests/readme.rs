@@ -7,7 +7,11 @@ use std::process::Command;
 
 #[test]
 fn readme_console_examples_succeed() {
-    let root = Path::new(env!("CARGO_MANIFEST_DIR"));
+    // Cargo sets CARGO_MANIFEST_DIR when it runs a test; the compile-time value can name an old
+    // checkout (cargo does not rebuild a test when its workspace moves).
+    let dir =
+        std::env::var("CARGO_MANIFEST_DIR").unwrap_or_else(|_| env!("CARGO_MANIFEST_DIR").into());
+    let root = Path::new(&dir);
     let readme = std::fs::read_to_string(root.join("README.md")).unwrap();
     let scratch = std::env::temp_dir().join(format!("acsim-readme-{}", std::process::id()));
     std::fs::create_dir_all(scratch.join("demo")).unwrap();

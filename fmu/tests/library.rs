@@ -44,7 +44,11 @@ fn nm_shows_exactly_the_34_fmi2_functions() {
 
 #[test]
 fn checked_in_model_description_is_up_to_date() {
-    let path = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../modelDescription.xml");
+    // The run-time CARGO_MANIFEST_DIR (cargo sets it): the compile-time one can name an old
+    // checkout, as cargo does not rebuild a test when its workspace moves.
+    let dir =
+        std::env::var("CARGO_MANIFEST_DIR").unwrap_or_else(|_| env!("CARGO_MANIFEST_DIR").into());
+    let path = PathBuf::from(dir).join("../modelDescription.xml");
     let on_disk = std::fs::read_to_string(&path).unwrap_or_default();
     assert!(
         on_disk == acsim_fmu::f16().xml,

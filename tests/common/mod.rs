@@ -8,6 +8,13 @@ use std::process::{Command, Output};
 use acsim::{trim, Trim, TrimOptions, TrimPoint, TrimTarget};
 use serde_json::Value;
 
+/// The package's directory: the run-time `CARGO_MANIFEST_DIR` (cargo sets it when it runs a
+/// test), else the compile-time one — which can name an old checkout, since cargo does not
+/// rebuild a test when its workspace moves (a shared build cache across clones).
+pub fn manifest_dir() -> String {
+    std::env::var("CARGO_MANIFEST_DIR").unwrap_or_else(|_| env!("CARGO_MANIFEST_DIR").into())
+}
+
 /// `aircraft` trimmed wings level at `vt_fps` and `alt_ft` with the default solver options.
 pub fn level_trim<A: Trim>(aircraft: &A, vt_fps: f64, alt_ft: f64) -> TrimPoint<A> {
     trim(
