@@ -200,14 +200,21 @@ def load_policy(path: str) -> Callable[[np.ndarray], np.ndarray]:
 
 
 def evaluate(
-    act: Callable[[np.ndarray, dict[str, Any]], np.ndarray],
+    act: Optional[Callable[[np.ndarray, dict[str, Any]], np.ndarray]],
     env_id: str,
     seeds: list[int],
+    *,
+    policy_for: Optional[Callable[[Any], Callable[[np.ndarray, dict[str, Any]], np.ndarray]]] = None,
     **env_kwargs: Any,
 ) -> np.ndarray:
     """Return of one episode per seed, all flown at once in a native vector env (sub-env ``i``
-    seeded ``seeds[0] + i``; ``act(obs, info)`` gets the batch)."""
+    seeded ``seeds[0] + i``; ``act(obs, info)`` gets the batch). A policy that needs the env
+    itself (``acsim.AutopilotPolicy``) is given as ``policy_for(env) -> act`` instead."""
     env = gym.make_vec(env_id, num_envs=len(seeds), vectorization_mode="vector_entry_point", **env_kwargs)
+    if policy_for is not None:
+        act = policy_for(env)
+    if act is None:
+        raise TypeError("evaluate needs act or policy_for")
     obs, info = env.reset(seed=int(seeds[0]))
     total = np.zeros(len(seeds))
     live = np.ones(len(seeds), dtype=bool)

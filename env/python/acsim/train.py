@@ -34,7 +34,6 @@ from __future__ import annotations
 import argparse
 import csv
 import json
-import math
 import os
 import time
 from typing import Any, Callable, Optional
@@ -61,11 +60,7 @@ def autopilot_return(env_id: str, **env_kwargs: Any) -> float:
     """Mean return of the classical autopilot on the evaluation seeds."""
     from acsim.ppo import evaluate  # noqa: PLC0415  (torch only when training)
 
-    env = gym.make_vec(env_id, num_envs=len(EVAL_SEEDS), vectorization_mode="vector_entry_point", **env_kwargs)
-    policy = AutopilotPolicy(env)
-    env.close()
-    # A fresh policy per evaluation (its controllers reset at t = 0 anyway).
-    return float(evaluate(lambda o, i: policy(o, i), env_id, EVAL_SEEDS, **env_kwargs).mean())
+    return float(evaluate(None, env_id, EVAL_SEEDS, policy_for=AutopilotPolicy, **env_kwargs).mean())
 
 
 def raw_env_rate(env_id: str, num_envs: int, steps: int = 50, **env_kwargs: Any) -> float:
