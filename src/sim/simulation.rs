@@ -636,6 +636,29 @@ impl<A: Aircraft> Simulation<A> {
             self.base_steps = 1;
             self.last_dt_s = dt_s;
         }
+        self.accept_state()
+    }
+
+    /// Place the flight at time `t_s` in `state` without stepping: a point of an outside
+    /// integrator (an FMU's Model Exchange solver), which may be a trial it discards, so
+    /// neither the envelope nor the ground is checked until [`Simulation::accept_state`].
+    /// The model must be evaluable there: its derivatives are returned, else nothing
+    /// changes.
+    pub fn place(
+        &mut self,
+        t_s: f64,
+        state: A::State,
+    ) -> Result<Derivatives<A::State, A::Outputs>, ModelError> {
+        let d = self.aircraft.derivatives(&state, &self.surfaces)?;
+        self.state = state;
+        self.base_t_s = t_s;
+        self.base_steps = 0;
+        Ok(d)
+    }
+
+    /// Take the current point as the end of an accepted step: check the data envelope and
+    /// ground contact (their events at the current time) and return the flight's status.
+    pub fn accept_state(&mut self) -> StepStatus {
         self.check_envelope();
         let alt = self.aircraft.altitude_ft(&self.state);
         if self.end.is_none() && self.config.ground_alt_ft.is_some_and(|g| alt < g) {
