@@ -51,7 +51,7 @@ FMU_LAYERS = [
     ["units", "variables", "serialize", "error", "model_description", "documentation", "model",
      "instance", "package"],
     ["models"],
-    ["export"],
+    ["export", "export_me"],
     ["lib"],
 ]
 

@@ -1,7 +1,8 @@
-//! The 34 FMI 2.0 Co-Simulation functions. Each is a one-line forward to a safe method of
-//! [`Slave`], run by `call`: NULL/foreign instance check, `catch_unwind` (a panic becomes
-//! `fmi2Fatal` and the instance enters *Error*), the state-machine check, and the one error
-//! path that logs the message and returns the status.
+//! The FMI 2.0 common and Co-Simulation functions (the Model Exchange ones are in
+//! `export_me.rs`). Each is a one-line forward to a safe method of [`Slave`], run by `call`:
+//! NULL/foreign instance check, `catch_unwind` (a panic becomes `fmi2Fatal` and the
+//! instance enters *Error*), the state-machine check, and the one error path that logs the
+//! message and returns the status.
 #![allow(clippy::missing_safety_doc)]
 
 use core::ffi::{c_char, c_int, c_void, CStr};
@@ -11,12 +12,13 @@ use crate::error::FmuError;
 use crate::fmi2::ffi::*;
 use crate::fmi2::logger::{Category, Logger};
 use crate::fmi2::state_machine::{check, Function as Fun};
-use crate::instance::Slave;
+use crate::instance::{Interface, Slave};
 use crate::models;
 use crate::serialize::SavedState;
 
-/// The names of the exported functions (`nm -D` must show exactly these).
-pub const EXPORTED: [&str; 34] = [
+/// The names of the exported functions (`nm -D` must show exactly these): all 44 of FMI
+/// 2.0, the last ten Model Exchange's.
+pub const EXPORTED: [&str; 44] = [
     "fmi2GetTypesPlatform",
     "fmi2GetVersion",
     "fmi2SetDebugLogging",
@@ -51,6 +53,16 @@ pub const EXPORTED: [&str; 34] = [
     "fmi2GetIntegerStatus",
     "fmi2GetBooleanStatus",
     "fmi2GetStringStatus",
+    "fmi2EnterEventMode",
+    "fmi2NewDiscreteStates",
+    "fmi2EnterContinuousTimeMode",
+    "fmi2CompletedIntegratorStep",
+    "fmi2SetTime",
+    "fmi2SetContinuousStates",
+    "fmi2GetDerivatives",
+    "fmi2GetEventIndicators",
+    "fmi2GetContinuousStates",
+    "fmi2GetNominalsOfContinuousStates",
 ];
 
 const COMPONENT_MAGIC: u64 = u64::from_le_bytes(*b"acsimFMU");
@@ -68,7 +80,7 @@ struct StateBox {
     saved: SavedState,
 }
 
-type R = Result<Fmi2Status, FmuError>;
+pub(crate) type R = Result<Fmi2Status, FmuError>;
 
 fn panic_text(p: &(dyn std::any::Any + Send)) -> String {
     p.downcast_ref::<&str>()
@@ -78,7 +90,7 @@ fn panic_text(p: &(dyn std::any::Any + Send)) -> String {
 }
 
 /// Run `body` on the instance `c` as function `f`.
-fn call(c: Fmi2Component, f: Fun, body: impl FnOnce(&mut dyn Slave) -> R) -> Fmi2Status {
+pub(crate) fn call(c: Fmi2Component, f: Fun, body: impl FnOnce(&mut dyn Slave) -> R) -> Fmi2Status {
     // SAFETY: `c` is NULL or was returned by fmi2Instantiate and not yet freed (the
     // importer's obligation); the magic number catches NULL-adjacent mistakes.
     let Some(comp) =
@@ -116,7 +128,7 @@ fn call(c: Fmi2Component, f: Fun, body: impl FnOnce(&mut dyn Slave) -> R) -> Fmi
     report.unwrap_or(Fmi2Status::Fatal)
 }
 
-unsafe fn slice<'a, T>(
+pub(crate) unsafe fn slice<'a, T>(
     p: *const T,
     n: usize,
     function: &'static str,
@@ -130,7 +142,7 @@ unsafe fn slice<'a, T>(
     }
 }
 
-unsafe fn slice_mut<'a, T>(
+pub(crate) unsafe fn slice_mut<'a, T>(
     p: *mut T,
     n: usize,
     function: &'static str,
@@ -144,7 +156,7 @@ unsafe fn slice_mut<'a, T>(
     }
 }
 
-unsafe fn out<'a, T>(
+pub(crate) unsafe fn out<'a, T>(
     p: *mut T,
     function: &'static str,
     arg: &'static str,
@@ -267,11 +279,15 @@ unsafe fn instantiate(
     if name.trim().is_empty() {
         return fail("instanceName must not be NULL or empty".into());
     }
-    if fmu_type != FMI2_CO_SIMULATION {
-        return fail(format!(
-            "fmuType = {fmu_type}: this FMU supports Co-Simulation (fmi2CoSimulation = 1) only"
-        ));
-    }
+    let interface = match fmu_type {
+        FMI2_MODEL_EXCHANGE => Interface::ModelExchange,
+        FMI2_CO_SIMULATION => Interface::CoSimulation,
+        _ => {
+            return fail(format!(
+                "fmuType = {fmu_type} is neither fmi2ModelExchange (0) nor fmi2CoSimulation (1)"
+            ))
+        }
+    };
     let guid = unsafe { string(guid) }.unwrap_or_default();
     let all = models::all();
     let Some(served) = all.iter().find(|m| m.model.guid() == guid) else {
@@ -281,7 +297,14 @@ unsafe fn instantiate(
             .collect();
         return fail(format!("fmuGUID {guid:?} matches none of this library's models ({}): the modelDescription.xml and the binary are from different builds", known.join(", ")));
     };
-    let slave = served.instantiate(log);
+    if !served.offers(interface) {
+        return fail(format!(
+            "fmuType = fmi2ModelExchange: {} is a Co-Simulation FMU only (its \
+             modelDescription.xml has no <ModelExchange>)",
+            served.model.identifier()
+        ));
+    }
+    let slave = served.instantiate(log, interface);
     Box::into_raw(Box::new(Component {
         magic: COMPONENT_MAGIC,
         slave,
@@ -509,22 +532,25 @@ pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
     })
 }
 
-/// `fmi2GetDirectionalDerivative` (not provided: `providesDirectionalDerivative="false"`).
+/// `fmi2GetDirectionalDerivative`: the aircraft's Jacobian (`providesDirectionalDerivative`).
 #[no_mangle]
 pub unsafe extern "C" fn fmi2GetDirectionalDerivative(
     c: Fmi2Component,
-    _u: *const Fmi2ValueReference,
-    _nu: usize,
-    _k: *const Fmi2ValueReference,
-    _nk: usize,
-    _dk: *const Fmi2Real,
-    _du: *mut Fmi2Real,
+    u: *const Fmi2ValueReference,
+    nu: usize,
+    k: *const Fmi2ValueReference,
+    nk: usize,
+    dk: *const Fmi2Real,
+    du: *mut Fmi2Real,
 ) -> Fmi2Status {
-    call(c, Fun::GetDirectionalDerivative, |_| {
-        Err(FmuError::Unsupported {
-            function: "fmi2GetDirectionalDerivative",
-            reason: "providesDirectionalDerivative=\"false\"",
-        })
+    const F: &str = "fmi2GetDirectionalDerivative";
+    call(c, Fun::GetDirectionalDerivative, |s| {
+        s.get_directional_derivative(
+            unsafe { slice(u, nu, F, "vUnknown_ref") }?,
+            unsafe { slice(k, nk, F, "vKnown_ref") }?,
+            unsafe { slice(dk, nk, F, "dvKnown") }?,
+            unsafe { slice_mut(du, nu, F, "dvUnknown") }?,
+        )
     })
 }
 

@@ -1,5 +1,6 @@
-//! FMI 2.0 Co-Simulation FMU of the acsim aircraft models (the crate's `README.md` tells how
-//! to build, package and use them; the standard is FMI 2.0.4, <https://fmi-standard.org>).
+//! FMI 2.0 FMUs of the acsim aircraft models, Co-Simulation and (for the aircraft) Model
+//! Exchange with directional derivatives (the crate's `README.md` tells how to build, package
+//! and use them; the standard is FMI 2.0.4, <https://fmi-standard.org>).
 //!
 //! One library serves four models, told apart by the GUID passed to `fmi2Instantiate`: the
 //! F-16 (`F16.fmu`), the transport (`Transport.fmu`), the F-16 autopilot (`Autopilot.fmu`)
@@ -16,18 +17,21 @@
 //!    variable table over any binding type) → [`model_description`] (the XML and its GUID)
 //!    and [`documentation`]; [`serialize`] (the saved-state format), [`error`]; [`model`]
 //!    (the [`FmuModel`] trait) → [`instance`] (the variable store and its checks, stepping,
-//!    saved states over any model); [`package`] (the `.fmu` archive);
+//!    saved states, Model Exchange and directional derivatives over any model); [`package`]
+//!    (the `.fmu` archive);
 //! 3. [`models`]: each model with its own variable table, parameter and binding types —
 //!    [`models::aircraft`] (an aircraft flown by the core's `Simulation`: trim at start,
-//!    actuators, wind, turbulence, recording), [`models::autopilot`] (the discrete
+//!    actuators, wind, turbulence, recording; its Jacobian and declared dependencies),
+//!    [`models::autopilot`] (the discrete
 //!    controller), [`models::system`] (the F16Autopilot connections) — and the list of them;
-//! 4. [`export`]: the 34 `extern "C"` functions, each a one-line forward through one guard
-//!    (`catch_unwind`, state machine, error logging).
+//! 4. [`export`] and `export_me`: the 44 `extern "C"` functions of FMI 2.0, each a one-line
+//!    forward through one guard (`catch_unwind`, state machine, error logging).
 #![warn(missing_docs)]
 
 pub mod documentation;
 pub mod error;
 pub mod export;
+pub mod export_me;
 pub mod fmi2;
 pub mod instance;
 pub mod model;

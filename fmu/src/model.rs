@@ -166,4 +166,69 @@ pub trait FmuModel: Send + Sized + 'static {
     fn event_name(name: &str) -> Option<&'static str> {
         Self::model().var_name(name)
     }
+
+    // ---- Model Exchange (FMI 2.0 chapter 3) and the Jacobian ----
+
+    /// Whether the model offers Model Exchange (its continuous states are the table's
+    /// `der(…)` rows' states). The defaults below refuse every Model Exchange call.
+    const MODEL_EXCHANGE: bool = false;
+
+    /// Why the parameters `p` cannot run as Model Exchange (`Err`: the reason, in the
+    /// FMU's terms), checked when initialization ends.
+    fn check_model_exchange(_p: &Params<Self::Binding>) -> Result<(), String> {
+        Ok(())
+    }
+
+    /// Set the model's time (Model Exchange's `fmi2SetTime`, finite, checked by the instance).
+    fn set_time(&mut self, _t_s: f64) -> Result<(), FmuError> {
+        Err(no_model_exchange("fmi2SetTime"))
+    }
+
+    /// The continuous states, in the order of the table's `der(…)` rows.
+    fn continuous_states(&self, _x: &mut [f64]) -> Result<(), FmuError> {
+        Err(no_model_exchange("fmi2GetContinuousStates"))
+    }
+
+    /// Replace the continuous states (all finite, checked by the instance); on error the
+    /// model is unchanged.
+    fn set_continuous_states(&mut self, _x: &[f64]) -> Result<(), FmuError> {
+        Err(no_model_exchange("fmi2SetContinuousStates"))
+    }
+
+    /// The time derivatives of the continuous states at the current states and inputs.
+    fn state_derivatives(&mut self, _dx: &mut [f64]) -> Result<(), FmuError> {
+        Err(no_model_exchange("fmi2GetDerivatives"))
+    }
+
+    /// Take the current point as the end of an accepted integrator step: whether the flight
+    /// has ended there (ground contact, or leaving the data envelope when the parameters ask
+    /// to stop there) — the reason, logged and signalled as `terminateSimulation` by
+    /// `fmi2CompletedIntegratorStep`.
+    fn end_of_flight(&mut self, _p: &Params<Self::Binding>) -> Option<String> {
+        None
+    }
+
+    /// `∂unknown/∂known` at the current point (for `fmi2GetDirectionalDerivative`):
+    /// `unknown` an output or state derivative, `known` an input or (Model Exchange) a
+    /// continuous state, both checked by the instance.
+    fn partial(
+        &mut self,
+        _unknown: &Variable<Self::Binding>,
+        _known: &Variable<Self::Binding>,
+        _p: &Params<Self::Binding>,
+    ) -> Result<f64, FmuError> {
+        Err(FmuError::Unsupported {
+            function: "fmi2GetDirectionalDerivative",
+            reason: "providesDirectionalDerivative=\"false\"",
+        })
+    }
+}
+
+/// The error of a Model Exchange call on a model without the interface (never reached
+/// through `fmi2Instantiate`, which refuses such an instance).
+fn no_model_exchange(function: &'static str) -> FmuError {
+    FmuError::Unsupported {
+        function,
+        reason: "this model has no <ModelExchange> interface",
+    }
 }

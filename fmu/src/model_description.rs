@@ -25,6 +25,9 @@ pub struct Identity {
     pub description: &'static str,
     /// The overview paragraph of `documentation/index.html` (HTML).
     pub about: &'static str,
+    /// A continuous model: Model Exchange besides Co-Simulation, and directional
+    /// derivatives (its table has `der(…)` rows).
+    pub model_exchange: bool,
 }
 
 /// One FMU model: identity, variable table and generated description.
@@ -38,6 +41,8 @@ pub struct Model<B> {
     pub about: &'static str,
     /// The variable table.
     pub variables: Vec<Variable<B>>,
+    /// Whether it offers Model Exchange and directional derivatives ([`Identity`]).
+    pub model_exchange: bool,
     /// The core's state variables.
     pub states: &'static [VarInfo],
     /// The core's controls.
@@ -63,6 +68,7 @@ impl<B> Model<B> {
             identifier: id.identifier,
             description: id.description,
             about: id.about,
+            model_exchange: id.model_exchange,
             variables,
             states: names.0,
             controls: names.1,
@@ -88,6 +94,19 @@ impl<B> Model<B> {
     /// The variable with value reference `vr`.
     pub fn variable(&self, vr: u32) -> Option<&Variable<B>> {
         self.variables.get(vr as usize)
+    }
+
+    /// The state derivatives `der(x)` in table order (the continuous states' order), each
+    /// with the value reference of its state `x`.
+    pub fn derivatives(&self) -> impl Iterator<Item = (&Variable<B>, u32)> + '_ {
+        self.variables
+            .iter()
+            .filter_map(|v| v.derivative_of.map(|x| (v, x)))
+    }
+
+    /// The number of continuous states (Model Exchange).
+    pub fn state_count(&self) -> usize {
+        self.derivatives().count()
     }
 
     /// The variable named `name`.
@@ -139,9 +158,18 @@ fn render<B>(m: &Model<B>) -> String {
         esc(m.description),
         env!("CARGO_PKG_VERSION")
     );
+    let jacobian = m.model_exchange;
+    if m.model_exchange {
+        // Saved states are the Co-Simulation interface's (they hold a simulation).
+        let _ = writeln!(
+            w,
+            r#"  <ModelExchange modelIdentifier="{}" needsExecutionTool="false" completedIntegratorStepNotNeeded="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="false" canSerializeFMUstate="false" providesDirectionalDerivative="true"/>"#,
+            m.identifier
+        );
+    }
     let _ = writeln!(
         w,
-        r#"  <CoSimulation modelIdentifier="{}" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="1" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>"#,
+        r#"  <CoSimulation modelIdentifier="{}" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="1" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="{jacobian}"/>"#,
         m.identifier
     );
     let used: Vec<&str> = m.variables.iter().filter_map(|v| v.unit).collect();
@@ -195,6 +223,9 @@ fn render<B>(m: &Model<B>) -> String {
         let _ = write!(w, r#" description="{}">"#, esc(&v.description));
         let tag = v.ty.name();
         let _ = write!(w, "<{tag}");
+        if let Some(x) = v.derivative_of {
+            let _ = write!(w, r#" derivative="{}""#, x + 1);
+        }
         if let Some(u) = v.unit {
             let _ = write!(w, r#" unit="{}""#, esc(u));
             if let Some((d, _)) = unit(u).and_then(|u| u.display) {
@@ -230,39 +261,39 @@ fn render<B>(m: &Model<B>) -> String {
     }
     let _ = writeln!(w, "  </ModelVariables>");
     let _ = writeln!(w, "  <ModelStructure>");
-    let _ = writeln!(w, "    <Outputs>");
-    let input_index = |c: usize| {
-        m.variables
-            .iter()
-            .enumerate()
-            .filter(|(_, v)| v.causality == Causality::Input)
-            .nth(c)
-            .map(|(i, _)| i + 1)
-            .expect("dependencies name inputs")
+    // Indices are 1-based positions in ModelVariables: value reference + 1.
+    let unknown = |w: &mut String, v: &Variable<B>| {
+        let deps: Vec<String> = v.depends_on.iter().map(|k| (k + 1).to_string()).collect();
+        let kinds: Vec<&str> = v.depends_on.iter().map(|_| "dependent").collect();
+        let _ = writeln!(
+            w,
+            r#"      <Unknown index="{}" dependencies="{}" dependenciesKind="{}"/>"#,
+            v.vr + 1,
+            deps.join(" "),
+            kinds.join(" ")
+        );
     };
-    for (i, v) in m.variables.iter().enumerate() {
-        if v.causality == Causality::Output {
-            let deps: Vec<String> = v
-                .depends_on
-                .iter()
-                .map(|c| input_index(*c).to_string())
-                .collect();
-            let kinds: Vec<&str> = v.depends_on.iter().map(|_| "dependent").collect();
-            let _ = writeln!(
-                w,
-                r#"      <Unknown index="{}" dependencies="{}" dependenciesKind="{}"/>"#,
-                i + 1,
-                deps.join(" "),
-                kinds.join(" ")
-            );
-        }
+    let _ = writeln!(w, "    <Outputs>");
+    for v in m
+        .variables
+        .iter()
+        .filter(|v| v.causality == Causality::Output)
+    {
+        unknown(w, v);
     }
     let _ = writeln!(w, "    </Outputs>");
-    let _ = writeln!(w, "    <InitialUnknowns>");
-    for (i, v) in m.variables.iter().enumerate() {
-        if v.causality == Causality::Output {
-            let _ = writeln!(w, r#"      <Unknown index="{}"/>"#, i + 1);
+    if m.model_exchange {
+        let _ = writeln!(w, "    <Derivatives>");
+        for (v, _) in m.derivatives() {
+            unknown(w, v);
         }
+        let _ = writeln!(w, "    </Derivatives>");
+    }
+    // Every calculated output and state derivative (their dependencies on parameters are
+    // not listed: the attribute is left out, meaning all knowns).
+    let _ = writeln!(w, "    <InitialUnknowns>");
+    for v in m.variables.iter().filter(|v| v.causality.computed()) {
+        let _ = writeln!(w, r#"      <Unknown index="{}"/>"#, v.vr + 1);
     }
     let _ = writeln!(w, "    </InitialUnknowns>");
     let _ = writeln!(w, "  </ModelStructure>");

@@ -324,6 +324,8 @@ fn machine_code(s: State) -> u8 {
         State::StepFailed => 3,
         State::Terminated => 4,
         State::Error => 5,
+        State::EventMode => 6,
+        State::ContinuousTimeMode => 7,
     }
 }
 
@@ -335,6 +337,8 @@ fn machine_from(c: u8) -> Result<State, SerializeError> {
         3 => State::StepFailed,
         4 => State::Terminated,
         5 => State::Error,
+        6 => State::EventMode,
+        7 => State::ContinuousTimeMode,
         _ => {
             return Err(SerializeError::Invalid {
                 field: "machine state",

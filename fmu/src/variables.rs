@@ -14,6 +14,8 @@ pub enum Causality {
     Input,
     /// Computed by the FMU.
     Output,
+    /// Computed by the FMU and not an output (the state derivatives `der(…)`).
+    Local,
 }
 
 impl Causality {
@@ -23,7 +25,14 @@ impl Causality {
             Causality::Parameter => "parameter",
             Causality::Input => "input",
             Causality::Output => "output",
+            Causality::Local => "local",
         }
+    }
+
+    /// Whether the FMU computes the value (an output or a local), so that the importer
+    /// cannot set it and no value is stored for it.
+    pub fn computed(self) -> bool {
+        matches!(self, Causality::Output | Causality::Local)
     }
 }
 
@@ -117,9 +126,13 @@ pub struct Variable<B> {
     pub description: String,
     /// What it is bound to.
     pub binding: B,
-    /// The inputs an output depends on directly (feedthrough), as indices among the
-    /// model's input variables in table order.
-    pub depends_on: Vec<usize>,
+    /// The knowns an output or a state derivative depends on (the inputs and, for Model
+    /// Exchange, the continuous states), by value reference: `ModelStructure`'s
+    /// `dependencies`.
+    pub depends_on: Vec<u32>,
+    /// For a state derivative `der(x)`: the value reference of the state `x` (the XML's
+    /// `derivative` attribute).
+    pub derivative_of: Option<u32>,
 }
 
 impl<B> Variable<B> {
@@ -128,7 +141,7 @@ impl<B> Variable<B> {
     pub fn initial(&self) -> Option<&'static str> {
         match self.causality {
             Causality::Parameter => Some("exact"),
-            Causality::Output => Some("calculated"),
+            Causality::Output | Causality::Local => Some("calculated"),
             Causality::Input => None,
         }
     }
@@ -147,7 +160,8 @@ pub struct Row {
     max: Option<f64>,
     positive: bool,
     description: String,
-    depends_on: Vec<usize>,
+    depends_on: Vec<u32>,
+    derivative_of: Option<u32>,
 }
 
 impl Row {
@@ -171,6 +185,7 @@ impl Row {
             positive: false,
             description: description.into(),
             depends_on: Vec::new(),
+            derivative_of: None,
         }
     }
     /// A continuous Real input.
@@ -226,9 +241,27 @@ impl Row {
             ..self
         }
     }
-    /// Depending directly on the inputs `depends_on` (indices among the inputs).
-    pub fn depends_on(self, depends_on: Vec<usize>) -> Row {
+    /// Depending on the knowns with value references `depends_on`.
+    pub fn depends_on(self, depends_on: Vec<u32>) -> Row {
         Row { depends_on, ..self }
+    }
+    /// A continuous state derivative `der(x)`: a calculated local Real, the time
+    /// derivative of the state with value reference `state_vr`.
+    pub fn derivative(
+        name: impl Into<String>,
+        state_vr: u32,
+        description: impl Into<String>,
+    ) -> Row {
+        Row {
+            derivative_of: Some(state_vr),
+            ..Row::new(
+                name,
+                Causality::Local,
+                Variability::Continuous,
+                VarType::Real,
+                description,
+            )
+        }
     }
 }
 
@@ -256,6 +289,11 @@ impl<B> Default for Table<B> {
 }
 
 impl<B> Table<B> {
+    /// The value reference the next row will get.
+    pub fn next_vr(&self) -> u32 {
+        self.0.len() as u32
+    }
+
     /// Append `row`, bound to `binding`.
     pub fn push(&mut self, row: Row, binding: B) {
         let vr = self.0.len() as u32;
@@ -273,6 +311,7 @@ impl<B> Table<B> {
             description: row.description,
             binding,
             depends_on: row.depends_on,
+            derivative_of: row.derivative_of,
         });
     }
 }

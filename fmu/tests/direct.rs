@@ -414,7 +414,7 @@ fn leaving_the_envelope_ends_the_flight_only_when_asked() {
 }
 
 #[test]
-fn trim_failure_and_bad_guid_and_model_exchange_are_reported() {
+fn trim_failure_bad_guid_and_fmu_types_are_reported() {
     let fmu = Fmu::new(acsim_fmu::f16(), false);
     fmu.set_real(&["initial.vt_fps"], &[80.0]);
     assert_eq!(fmu.init(), Fmi2Status::Error);
@@ -429,18 +429,12 @@ fn trim_failure_and_bad_guid_and_model_exchange_are_reported() {
         false
     )
     .is_none());
-    let c = unsafe {
-        fmi2Instantiate(
-            c"x".as_ptr(),
-            0,
-            acsim_fmu::f16().guid.as_ptr() as _,
-            core::ptr::null(),
-            core::ptr::null(),
-            0,
-            0,
-        )
-    };
-    assert!(c.is_null());
+    // Model Exchange: the aircraft offer it, the autopilot does not; other types are refused.
+    let f16 = acsim_fmu::f16();
+    let ap = acsim_fmu::autopilot_model();
+    assert!(Fmu::of_type(f16, &f16.guid, FMI2_MODEL_EXCHANGE, false).is_some());
+    assert!(Fmu::of_type(ap, &ap.guid, FMI2_MODEL_EXCHANGE, false).is_none());
+    assert!(Fmu::of_type(f16, &f16.guid, 7, false).is_none());
 }
 
 #[test]
@@ -496,8 +490,9 @@ fn declared_feedthrough_matches_the_model() {
             .collect();
         let vr: Vec<u32> = outputs.iter().map(|v| v.vr).collect();
         let base = fmu.get_real_vr(&vr).1;
-        for (c, info) in model.controls.iter().enumerate() {
+        for info in model.controls {
             let name = format!("input.{}", info.name);
+            let c = model.named(&name).expect("an input per control").vr;
             let u = fmu.get_real(&[&name])[0];
             fmu.set_real(&[&name], &[u + 0.1]);
             let moved = fmu.get_real_vr(&vr).1;
@@ -616,18 +611,20 @@ fn version_platform_and_status_queries() {
         unsafe { fmi2GetRealStatus(fmu.c, FMI2_PENDING_STATUS, &mut x) },
         Fmi2Status::Error
     );
-    assert_eq!(
-        unsafe {
-            fmi2GetDirectionalDerivative(
-                fmu.c,
-                core::ptr::null(),
-                0,
-                core::ptr::null(),
-                0,
-                core::ptr::null(),
-                core::ptr::null_mut(),
-            )
-        },
-        Fmi2Status::Error
-    );
+    // Directional derivatives: nothing asked is fine; NULL arrays of non-zero length are an
+    // error.
+    let dd = |n: usize| unsafe {
+        fmi2GetDirectionalDerivative(
+            fmu.c,
+            core::ptr::null(),
+            n,
+            core::ptr::null(),
+            n,
+            core::ptr::null(),
+            core::ptr::null_mut(),
+        )
+    };
+    assert_eq!(dd(0), Fmi2Status::Ok);
+    assert_eq!(dd(1), Fmi2Status::Error);
+    assert!(fmu.last_message().unwrap().text.contains("is NULL"));
 }

@@ -1,5 +1,5 @@
-//! The shared library and the checked-in model description: `nm -D` shows exactly the 34
-//! FMI 2.0 functions; the repository's `modelDescription.xml` is the one generated from the
+//! The shared library and the checked-in model description: `nm -D` shows exactly the 44
+//! FMI 2.0 functions (common, Co-Simulation and Model Exchange); the repository's `modelDescription.xml` is the one generated from the
 //! variable table (regenerate with `make model-description`).
 
 use std::path::PathBuf;
@@ -13,7 +13,7 @@ pub fn cdylib() -> PathBuf {
 }
 
 #[test]
-fn nm_shows_exactly_the_34_fmi2_functions() {
+fn nm_shows_exactly_the_44_fmi2_functions() {
     let lib = cdylib();
     assert!(lib.is_file(), "{} not built", lib.display());
     let out = Command::new("nm")
@@ -39,7 +39,7 @@ fn nm_shows_exactly_the_34_fmi2_functions() {
         .lines()
         .filter(|l| l.split_whitespace().nth(1) == Some("T"))
         .count();
-    assert_eq!(text_syms, 34, "all 34 are functions");
+    assert_eq!(text_syms, 44, "all 44 are functions");
 }
 
 #[test]

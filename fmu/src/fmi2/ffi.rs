@@ -34,6 +34,8 @@ pub type Fmi2StatusKind = c_int;
 pub const FMI2_TRUE: Fmi2Boolean = 1;
 /// `fmi2False`.
 pub const FMI2_FALSE: Fmi2Boolean = 0;
+/// `fmi2ModelExchange`.
+pub const FMI2_MODEL_EXCHANGE: Fmi2Type = 0;
 /// `fmi2CoSimulation`.
 pub const FMI2_CO_SIMULATION: Fmi2Type = 1;
 /// `fmi2DoStepStatus`.
@@ -111,6 +113,24 @@ pub struct Fmi2CallbackFunctions {
     pub step_finished: Fmi2StepFinished,
     /// The importer's context, passed back to the logger.
     pub component_environment: Fmi2ComponentEnvironment,
+}
+
+/// `fmi2EventInfo` (filled by `fmi2NewDiscreteStates`).
+#[repr(C)]
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Fmi2EventInfo {
+    /// `newDiscreteStatesNeeded`.
+    pub new_discrete_states_needed: Fmi2Boolean,
+    /// `terminateSimulation`.
+    pub terminate_simulation: Fmi2Boolean,
+    /// `nominalsOfContinuousStatesChanged`.
+    pub nominals_of_continuous_states_changed: Fmi2Boolean,
+    /// `valuesOfContinuousStatesChanged`.
+    pub values_of_continuous_states_changed: Fmi2Boolean,
+    /// `nextEventTimeDefined`.
+    pub next_event_time_defined: Fmi2Boolean,
+    /// `nextEventTime`.
+    pub next_event_time: Fmi2Real,
 }
 
 /// `fmi2TypesPlatform`.

@@ -1,6 +1,11 @@
-//! The FMI 2.0 Co-Simulation state machine as one table: for each function, the set of
-//! instance states in which it may be called (after Reference-FMUs' `MASK_fmi2*`, FMI 2.0
-//! standard section 4.2.4). There is one check and one error path ([`check`]).
+//! The FMI 2.0 state machines of Co-Simulation (standard section 4.2.4) and Model Exchange
+//! (section 3.2.3) as one table: for each function, the set of instance states in which it
+//! may be called (after Reference-FMUs' `MASK_fmi2*`). The two interfaces share the states
+//! up to initialization and then part: a Co-Simulation instance steps in *StepComplete* /
+//! *StepFailed*, a Model Exchange one lives in *EventMode* / *ContinuousTimeMode*, so a
+//! function of the other interface is refused by the same check (e.g. `fmi2DoStep` on a
+//! Model Exchange instance, `fmi2SetTime` on a Co-Simulation one). There is one check and
+//! one error path ([`check`]).
 //!
 //! Departures from a literal reading, each because real importers need them: inputs may be
 //! set in *Instantiated* (fmpy does); `fmi2SetDebugLogging`, `fmi2Reset` and
@@ -10,8 +15,7 @@
 
 use thiserror::Error;
 
-/// The state of an instance (FMI 2.0 CS; *StepInProgress* never occurs: steps are
-/// synchronous).
+/// The state of an instance (*StepInProgress* never occurs: steps are synchronous).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum State {
     /// After `fmi2Instantiate` or `fmi2Reset`.
@@ -26,6 +30,10 @@ pub enum State {
     Terminated,
     /// A function returned `fmi2Error` in a way that ends the simulation.
     Error,
+    /// Model Exchange: event mode (after initialization and `fmi2EnterEventMode`).
+    EventMode,
+    /// Model Exchange: continuous-time mode (the importer's solver integrates).
+    ContinuousTimeMode,
 }
 
 impl State {
@@ -37,6 +45,8 @@ impl State {
             State::StepFailed => STEP_FAILED,
             State::Terminated => TERMINATED,
             State::Error => ERROR,
+            State::EventMode => EVENT,
+            State::ContinuousTimeMode => CONTINUOUS,
         }
     }
 
@@ -49,6 +59,8 @@ impl State {
             State::StepFailed => "StepFailed",
             State::Terminated => "Terminated",
             State::Error => "Error",
+            State::EventMode => "EventMode",
+            State::ContinuousTimeMode => "ContinuousTimeMode",
         }
     }
 }
@@ -59,15 +71,23 @@ const STEP_COMPLETE: u16 = 1 << 2;
 const STEP_FAILED: u16 = 1 << 3;
 const TERMINATED: u16 = 1 << 4;
 const ERROR: u16 = 1 << 5;
-const ANY: u16 = INSTANTIATED | INIT | STEP_COMPLETE | STEP_FAILED | TERMINATED | ERROR;
-const RUNNING: u16 = INIT | STEP_COMPLETE | STEP_FAILED | TERMINATED | ERROR;
-const ALL_STATES: [State; 6] = [
+const EVENT: u16 = 1 << 6;
+const CONTINUOUS: u16 = 1 << 7;
+/// Model Exchange after initialization.
+const ME: u16 = EVENT | CONTINUOUS;
+const ANY: u16 = INSTANTIATED | INIT | STEP_COMPLETE | STEP_FAILED | TERMINATED | ERROR | ME;
+const RUNNING: u16 = INIT | STEP_COMPLETE | STEP_FAILED | TERMINATED | ERROR | ME;
+/// Where a Model Exchange instance's continuous states and derivatives can be read.
+const ME_READABLE: u16 = INIT | ME | TERMINATED | ERROR;
+const ALL_STATES: [State; 8] = [
     State::Instantiated,
     State::InitializationMode,
     State::StepComplete,
     State::StepFailed,
     State::Terminated,
     State::Error,
+    State::EventMode,
+    State::ContinuousTimeMode,
 ];
 
 /// The FMI 2.0 functions that take an instance.
@@ -104,10 +124,20 @@ pub enum Function {
     GetIntegerStatus,
     GetBooleanStatus,
     GetStringStatus,
+    EnterEventMode,
+    NewDiscreteStates,
+    EnterContinuousTimeMode,
+    CompletedIntegratorStep,
+    SetTime,
+    SetContinuousStates,
+    GetDerivatives,
+    GetEventIndicators,
+    GetContinuousStates,
+    GetNominalsOfContinuousStates,
 }
 
 /// The table: function, its C name, the states it may be called in.
-const TABLE: [(Function, &str, u16); 30] = [
+const TABLE: [(Function, &str, u16); 40] = [
     (Function::SetDebugLogging, "fmi2SetDebugLogging", ANY),
     (
         Function::SetupExperiment,
@@ -127,7 +157,7 @@ const TABLE: [(Function, &str, u16); 30] = [
     (
         Function::Terminate,
         "fmi2Terminate",
-        STEP_COMPLETE | STEP_FAILED,
+        STEP_COMPLETE | STEP_FAILED | ME,
     ),
     (Function::Reset, "fmi2Reset", ANY),
     (Function::GetReal, "fmi2GetReal", RUNNING),
@@ -137,22 +167,22 @@ const TABLE: [(Function, &str, u16); 30] = [
     (
         Function::SetReal,
         "fmi2SetReal",
-        INSTANTIATED | INIT | STEP_COMPLETE,
+        INSTANTIATED | INIT | STEP_COMPLETE | ME,
     ),
     (
         Function::SetInteger,
         "fmi2SetInteger",
-        INSTANTIATED | INIT | STEP_COMPLETE,
+        INSTANTIATED | INIT | STEP_COMPLETE | ME,
     ),
     (
         Function::SetBoolean,
         "fmi2SetBoolean",
-        INSTANTIATED | INIT | STEP_COMPLETE,
+        INSTANTIATED | INIT | STEP_COMPLETE | ME,
     ),
     (
         Function::SetString,
         "fmi2SetString",
-        INSTANTIATED | INIT | STEP_COMPLETE,
+        INSTANTIATED | INIT | STEP_COMPLETE | ME,
     ),
     (Function::GetFmuState, "fmi2GetFMUstate", RUNNING),
     (Function::SetFmuState, "fmi2SetFMUstate", ANY),
@@ -209,6 +239,40 @@ const TABLE: [(Function, &str, u16); 30] = [
         Function::GetStringStatus,
         "fmi2GetStringStatus",
         STEP_COMPLETE | STEP_FAILED | TERMINATED,
+    ),
+    (Function::EnterEventMode, "fmi2EnterEventMode", ME),
+    (Function::NewDiscreteStates, "fmi2NewDiscreteStates", EVENT),
+    (
+        Function::EnterContinuousTimeMode,
+        "fmi2EnterContinuousTimeMode",
+        EVENT,
+    ),
+    (
+        Function::CompletedIntegratorStep,
+        "fmi2CompletedIntegratorStep",
+        CONTINUOUS,
+    ),
+    (Function::SetTime, "fmi2SetTime", ME),
+    (
+        Function::SetContinuousStates,
+        "fmi2SetContinuousStates",
+        CONTINUOUS,
+    ),
+    (Function::GetDerivatives, "fmi2GetDerivatives", ME_READABLE),
+    (
+        Function::GetEventIndicators,
+        "fmi2GetEventIndicators",
+        ME_READABLE,
+    ),
+    (
+        Function::GetContinuousStates,
+        "fmi2GetContinuousStates",
+        ME_READABLE,
+    ),
+    (
+        Function::GetNominalsOfContinuousStates,
+        "fmi2GetNominalsOfContinuousStates",
+        INSTANTIATED | ME_READABLE,
     ),
 ];
 
@@ -291,5 +355,26 @@ mod tests {
             .unwrap_err()
             .to_string()
             .ends_with("(allowed in: no state)"));
+    }
+
+    #[test]
+    fn each_interface_refuses_the_others_functions() {
+        // fmi2DoStep on a Model Exchange instance, fmi2SetTime on a Co-Simulation one.
+        for me in [State::EventMode, State::ContinuousTimeMode] {
+            assert!(check(Function::DoStep, me).is_err());
+            assert!(check(Function::GetReal, me).is_ok());
+            assert!(check(Function::SetReal, me).is_ok());
+            assert!(check(Function::Terminate, me).is_ok());
+        }
+        for cs in [State::StepComplete, State::StepFailed] {
+            assert!(check(Function::SetTime, cs).is_err());
+            assert!(check(Function::GetDerivatives, cs).is_err());
+            assert!(check(Function::SetContinuousStates, cs).is_err());
+        }
+        assert!(check(Function::SetContinuousStates, State::EventMode).is_err());
+        assert!(check(Function::SetContinuousStates, State::ContinuousTimeMode).is_ok());
+        assert!(check(Function::NewDiscreteStates, State::ContinuousTimeMode).is_err());
+        assert!(check(Function::CompletedIntegratorStep, State::EventMode).is_err());
+        assert!(check(Function::GetNominalsOfContinuousStates, State::Instantiated).is_ok());
     }
 }

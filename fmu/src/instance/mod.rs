@@ -1,6 +1,12 @@
 //! The generic FMU instance: the variable store, the checks every `fmi2Get*`/`fmi2Set*`
-//! makes, initialization, stepping and saved states, for any [`FmuModel`]. It sees no C
-//! pointer; `export.rs` converts the C arguments and forwards each call here.
+//! makes, initialization, stepping and saved states, for any [`FmuModel`]; the Model
+//! Exchange calls and the directional derivatives are in [`me`]. It sees no C pointer;
+//! `export.rs` converts the C arguments and forwards each call here.
+
+mod interface;
+mod me;
+
+pub use interface::{EventInfo, Interface};
 
 use core::ffi::{c_char, c_int};
 use std::ffi::CString;
@@ -23,7 +29,7 @@ pub const STEP_JITTER_REL: f64 = 1e-12;
 /// Relative tolerance on the master's communication point.
 pub const TIME_TOL_REL: f64 = 1e-9;
 
-/// What `export.rs` calls: the FMI 2.0 CS functions on safe arguments. Every method assumes
+/// What `export.rs` calls: the FMI 2.0 functions on safe arguments. Every method assumes
 /// the state machine has already allowed the call.
 pub trait Slave: Send {
     /// The state-machine state.
@@ -86,11 +92,42 @@ pub trait Slave: Send {
     fn get_real_status(&self, kind: c_int) -> Result<f64, FmuError>;
     /// `fmi2GetBooleanStatus`.
     fn get_boolean_status(&self, kind: c_int) -> Result<bool, FmuError>;
+    /// `fmi2GetDirectionalDerivative`: `out[i] = Σ_j ∂unknown_i/∂known_j · seed[j]`.
+    fn get_directional_derivative(
+        &mut self,
+        unknowns: &[u32],
+        knowns: &[u32],
+        seed: &[f64],
+        out: &mut [f64],
+    ) -> Result<Fmi2Status, FmuError>;
+    /// `fmi2EnterEventMode`.
+    fn enter_event_mode(&mut self) -> Result<Fmi2Status, FmuError>;
+    /// `fmi2NewDiscreteStates`.
+    fn new_discrete_states(&mut self, info: &mut EventInfo) -> Result<Fmi2Status, FmuError>;
+    /// `fmi2EnterContinuousTimeMode`.
+    fn enter_continuous_time_mode(&mut self) -> Result<Fmi2Status, FmuError>;
+    /// `fmi2CompletedIntegratorStep`: `(enterEventMode, terminateSimulation)`.
+    fn completed_integrator_step(&mut self) -> Result<(bool, bool), FmuError>;
+    /// `fmi2SetTime`.
+    fn set_time(&mut self, t_s: f64) -> Result<Fmi2Status, FmuError>;
+    /// `fmi2SetContinuousStates`.
+    fn set_continuous_states(&mut self, x: &[f64]) -> Result<Fmi2Status, FmuError>;
+    /// `fmi2GetDerivatives`.
+    fn get_derivatives(&mut self, dx: &mut [f64]) -> Result<Fmi2Status, FmuError>;
+    /// `fmi2GetEventIndicators` (the models have none).
+    fn get_event_indicators(&mut self, z: &mut [f64]) -> Result<Fmi2Status, FmuError>;
+    /// `fmi2GetContinuousStates`.
+    fn get_continuous_states(&mut self, x: &mut [f64]) -> Result<Fmi2Status, FmuError>;
+    /// `fmi2GetNominalsOfContinuousStates`.
+    fn get_nominals(&mut self, x: &mut [f64]) -> Result<Fmi2Status, FmuError>;
 }
 
 /// One instance of the FMU running model `M`.
 pub struct Instance<M: FmuModel> {
     model: &'static Model<M::Binding>,
+    interface: Interface,
+    /// Model Exchange: the time set by `fmi2SetTime`, s.
+    me_time_s: f64,
     log: Logger,
     machine: State,
     store: Vec<Option<Value>>,
@@ -121,7 +158,8 @@ fn start_store<B>(model: &Model<B>) -> Vec<Option<Value>> {
         .variables
         .iter()
         .map(|v| match (v.causality, v.start) {
-            (Causality::Output, _) | (_, Start::None) => None,
+            (c, _) if c.computed() => None,
+            (_, Start::None) => None,
             (_, Start::Real(x)) => Some(Value::Real(x)),
             (_, Start::Integer(x)) => Some(Value::Integer(x)),
             (_, Start::Boolean(x)) => Some(Value::Boolean(x)),
@@ -131,11 +169,19 @@ fn start_store<B>(model: &Model<B>) -> Vec<Option<Value>> {
 }
 
 impl<M: FmuModel> Instance<M> {
-    /// A new instance in state *Instantiated*, logging through `log`.
+    /// A new Co-Simulation instance in state *Instantiated*, logging through `log`.
     pub fn new(log: Logger) -> Instance<M> {
+        Instance::for_interface(log, Interface::CoSimulation)
+    }
+
+    /// A new instance of `interface` in state *Instantiated*, logging through `log` (the
+    /// caller has checked that the model offers the interface).
+    pub fn for_interface(log: Logger, interface: Interface) -> Instance<M> {
         let model = M::model();
         Instance {
             model,
+            interface,
+            me_time_s: 0.0,
             log,
             machine: State::Instantiated,
             store: start_store(model),
@@ -187,6 +233,7 @@ impl<M: FmuModel> Instance<M> {
     ) -> Result<(), FmuError> {
         let why = match v.causality {
             Causality::Output => Some("it is an output"),
+            Causality::Local => Some("it is computed by the FMU (a state derivative)"),
             Causality::Parameter
                 if !matches!(
                     self.machine,
@@ -278,7 +325,7 @@ impl<M: FmuModel> Instance<M> {
             self.store[i] = Some(val);
         }
         match (&mut self.run, self.machine) {
-            (Some(run), State::StepComplete) => {
+            (Some(run), State::StepComplete | State::EventMode | State::ContinuousTimeMode) => {
                 let changed: Vec<u32> = vr
                     .iter()
                     .copied()
@@ -318,7 +365,7 @@ impl<M: FmuModel> Instance<M> {
     }
 
     fn real_value(&mut self, v: &Variable<M::Binding>) -> Result<f64, FmuError> {
-        if v.causality != Causality::Output {
+        if !v.causality.computed() {
             // Initialization may replace inputs the master did not set (trimmed controls).
             if v.causality == Causality::Input && self.machine == State::InitializationMode {
                 self.ensure_run()?;
@@ -386,6 +433,7 @@ impl<M: FmuModel> Slave for Instance<M> {
 
     fn exit_initialization_mode(&mut self) -> Result<Fmi2Status, FmuError> {
         let result = self.ensure_run().map(|_| ()).and_then(|_| {
+            self.check_interface()?;
             let p = Params::new(self.model, &self.store);
             self.run.as_mut().expect("ensured").start(&p, &self.log)
         });
@@ -396,8 +444,12 @@ impl<M: FmuModel> Slave for Instance<M> {
                 return Err(e);
             }
         }
-        self.machine = State::StepComplete;
+        self.machine = match self.interface {
+            Interface::CoSimulation => State::StepComplete,
+            Interface::ModelExchange => State::EventMode,
+        };
         self.last_successful_time_s = self.start_time_s;
+        self.me_time_s = self.start_time_s;
         Ok(Fmi2Status::Ok)
     }
 
@@ -410,7 +462,7 @@ impl<M: FmuModel> Slave for Instance<M> {
     fn reset(&mut self) -> Result<Fmi2Status, FmuError> {
         let finished = self.finish();
         let log = core::mem::replace(&mut self.log, Logger::silent(""));
-        *self = Instance::new(log);
+        *self = Instance::for_interface(log, self.interface);
         finished?;
         Ok(Fmi2Status::Ok)
     }
@@ -484,6 +536,7 @@ impl<M: FmuModel> Slave for Instance<M> {
     }
 
     fn get_state(&mut self) -> Result<SavedState, FmuError> {
+        self.saved_states_allowed("fmi2GetFMUstate")?;
         let image = self.ensure_run()?.save();
         Ok(SavedState {
             guid: self.model.guid.clone(),
@@ -495,6 +548,7 @@ impl<M: FmuModel> Slave for Instance<M> {
 
     fn set_state(&mut self, s: &SavedState) -> Result<Fmi2Status, FmuError> {
         const F: &str = "fmi2SetFMUstate";
+        self.saved_states_allowed(F)?;
         let bad = |problem: String| FmuError::InvalidArgument {
             function: F,
             problem,
@@ -514,8 +568,9 @@ impl<M: FmuModel> Slave for Instance<M> {
         }
         for (v, val) in self.model.variables.iter().zip(&s.store) {
             let ok = match (v.causality, val) {
-                (Causality::Output, None) => true,
-                (Causality::Output, Some(_)) | (_, None) => false,
+                (c, None) if c.computed() => true,
+                (c, Some(_)) if c.computed() => false,
+                (_, None) => false,
                 (_, Some(x)) => matches!(
                     (v.ty, x),
                     (VarType::Real, Value::Real(_))
@@ -669,6 +724,53 @@ impl<M: FmuModel> Slave for Instance<M> {
                 "fmi2Terminated",
             )),
         }
+    }
+
+    fn get_directional_derivative(
+        &mut self,
+        unknowns: &[u32],
+        knowns: &[u32],
+        seed: &[f64],
+        out: &mut [f64],
+    ) -> Result<Fmi2Status, FmuError> {
+        self.directional_derivative(unknowns, knowns, seed, out)
+    }
+    fn enter_event_mode(&mut self) -> Result<Fmi2Status, FmuError> {
+        self.machine = State::EventMode;
+        Ok(Fmi2Status::Ok)
+    }
+    fn new_discrete_states(&mut self, info: &mut EventInfo) -> Result<Fmi2Status, FmuError> {
+        *info = self.event_update();
+        Ok(Fmi2Status::Ok)
+    }
+    fn enter_continuous_time_mode(&mut self) -> Result<Fmi2Status, FmuError> {
+        self.machine = State::ContinuousTimeMode;
+        Ok(Fmi2Status::Ok)
+    }
+    fn completed_integrator_step(&mut self) -> Result<(bool, bool), FmuError> {
+        Ok((false, self.check_end_of_flight()))
+    }
+    fn set_time(&mut self, t_s: f64) -> Result<Fmi2Status, FmuError> {
+        self.me_set_time(t_s)
+    }
+    fn set_continuous_states(&mut self, x: &[f64]) -> Result<Fmi2Status, FmuError> {
+        self.me_set_states(x)
+    }
+    fn get_derivatives(&mut self, dx: &mut [f64]) -> Result<Fmi2Status, FmuError> {
+        self.me_derivatives(dx)
+    }
+    fn get_event_indicators(&mut self, z: &mut [f64]) -> Result<Fmi2Status, FmuError> {
+        Self::check_len("fmi2GetEventIndicators", "ni", z.len(), 0)?;
+        Ok(Fmi2Status::Ok)
+    }
+    fn get_continuous_states(&mut self, x: &mut [f64]) -> Result<Fmi2Status, FmuError> {
+        self.me_states(x)
+    }
+    fn get_nominals(&mut self, x: &mut [f64]) -> Result<Fmi2Status, FmuError> {
+        let nx = self.model.state_count();
+        Self::check_len("fmi2GetNominalsOfContinuousStates", "nx", x.len(), nx)?;
+        x.fill(1.0);
+        Ok(Fmi2Status::Ok)
     }
 }
 

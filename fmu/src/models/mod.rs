@@ -13,7 +13,7 @@ use acsim::round_earth::RoundEarth;
 use acsim::{Transport, F16};
 
 use crate::fmi2::logger::Logger;
-use crate::instance::{Instance, Slave};
+use crate::instance::{Instance, Interface, Slave};
 use crate::model::FmuModel;
 use crate::package::Packaged;
 use aircraft::Flight;
@@ -24,7 +24,9 @@ use autopilot::Controller;
 pub struct Served {
     /// What goes into its `.fmu` (identifier, GUID, model description, documentation).
     pub model: &'static dyn Packaged,
-    make: fn(Logger) -> Box<dyn Slave>,
+    /// Whether it offers Model Exchange besides Co-Simulation.
+    pub model_exchange: bool,
+    make: fn(Logger, Interface) -> Box<dyn Slave>,
 }
 
 impl core::fmt::Debug for Served {
@@ -37,19 +39,26 @@ impl core::fmt::Debug for Served {
 }
 
 impl Served {
-    /// A new instance in state *Instantiated*, logging through `log`.
-    pub fn instantiate(&self, log: Logger) -> Box<dyn Slave> {
-        (self.make)(log)
+    /// Whether the model offers `interface`.
+    pub fn offers(&self, interface: Interface) -> bool {
+        interface == Interface::CoSimulation || self.model_exchange
+    }
+
+    /// A new instance of `interface` (which the model offers, [`Served::offers`]) in state
+    /// *Instantiated*, logging through `log`.
+    pub fn instantiate(&self, log: Logger, interface: Interface) -> Box<dyn Slave> {
+        (self.make)(log, interface)
     }
 }
 
-fn make<M: FmuModel>(log: Logger) -> Box<dyn Slave> {
-    Box::new(Instance::<M>::new(log))
+fn make<M: FmuModel>(log: Logger, interface: Interface) -> Box<dyn Slave> {
+    Box::new(Instance::<M>::for_interface(log, interface))
 }
 
 fn served<M: FmuModel>() -> Served {
     Served {
         model: M::model(),
+        model_exchange: M::MODEL_EXCHANGE,
         make: make::<M>,
     }
 }

@@ -151,6 +151,17 @@ impl Fmu {
 
     /// Instantiate with an explicit GUID (NULL → None).
     pub fn with_guid<B>(model: &'static Model<B>, guid: &str, logging_on: bool) -> Option<Fmu> {
+        Fmu::of_type(model, guid, FMI2_CO_SIMULATION, logging_on)
+    }
+
+    /// Instantiate as `fmu_type` (`fmi2ModelExchange` or `fmi2CoSimulation`) with an
+    /// explicit GUID (NULL → None).
+    pub fn of_type<B>(
+        model: &'static Model<B>,
+        guid: &str,
+        fmu_type: Fmi2Type,
+        logging_on: bool,
+    ) -> Option<Fmu> {
         let messages: Box<Messages> = Box::default();
         let callbacks = Box::new(Fmi2CallbackFunctions {
             logger: collect_logger(),
@@ -164,7 +175,7 @@ impl Fmu {
         let c = unsafe {
             fmi2Instantiate(
                 name.as_ptr(),
-                FMI2_CO_SIMULATION,
+                fmu_type,
                 guid.as_ptr(),
                 c"file:///tmp".as_ptr(),
                 &*callbacks,

@@ -7,6 +7,7 @@ use acsim::flight::{equip, FlightError, FlightSpec, Start};
 use acsim::{Derivatives, Simulation, StateVector, StepStatus};
 
 use super::fmu_aircraft::FmuAircraft;
+use super::jacobian::{By, Jacobian, Of};
 use super::table::{AircraftBinding, AircraftParam};
 use crate::error::FmuError;
 use crate::fmi2::ffi::Fmi2Status;
@@ -25,6 +26,7 @@ pub struct Flight<A: FmuAircraft> {
     trim: A::Controls,
     sim: Simulation<A>,
     cache: Option<Derivatives<A::State, A::Outputs>>,
+    jacobian: Option<Jacobian>,
     #[cfg(feature = "rerun")]
     recorder: Option<acsim::recording::LiveRecorder>,
 }
@@ -136,6 +138,47 @@ impl<A: FmuAircraft> Flight<A> {
         Ok(self.cache.as_ref().expect("just computed"))
     }
 
+    /// Move the flight to `(t_s, state)` for Model Exchange (the core's `place`: no step,
+    /// no check), keeping the derivatives computed there.
+    fn place(&mut self, function: &'static str, t_s: f64, state: A::State) -> Result<(), FmuError> {
+        let d = self
+            .sim
+            .place(t_s, state)
+            .map_err(|e| FmuError::InvalidArgument {
+                function,
+                problem: format!("the model cannot be evaluated there: {e}; nothing changed"),
+            })?;
+        self.invalidate();
+        self.cache = Some(d);
+        Ok(())
+    }
+
+    /// Forget what was computed at the old state, inputs or aircraft.
+    fn invalidate(&mut self) {
+        self.cache = None;
+        self.jacobian = None;
+    }
+
+    fn jacobian(&mut self, p: &P) -> Result<&Jacobian, FmuError> {
+        if self.jacobian.is_none() {
+            let sim = &self.sim;
+            let wind = store_wind(p);
+            let j = Jacobian::at(
+                sim.aircraft(),
+                sim.state(),
+                sim.surfaces(),
+                wind,
+                A::with_wind,
+            )
+            .map_err(|problem| FmuError::InvalidArgument {
+                function: "fmi2GetDirectionalDerivative",
+                problem: format!("the Jacobian cannot be evaluated here: {problem}"),
+            })?;
+            self.jacobian = Some(j);
+        }
+        Ok(self.jacobian.as_ref().expect("just computed"))
+    }
+
     fn record(&mut self) -> Result<(), FmuError> {
         #[cfg(feature = "rerun")]
         if let Some(r) = &mut self.recorder {
@@ -217,6 +260,7 @@ impl<A: FmuAircraft> FmuModel for Flight<A> {
             trim,
             sim,
             cache: None,
+            jacobian: None,
             #[cfg(feature = "rerun")]
             recorder: None,
         })
@@ -282,13 +326,13 @@ impl<A: FmuAircraft> FmuModel for Flight<A> {
             self.sim
                 .set_aircraft(moved)
                 .map_err(|e| bad(e.to_string()))?;
-            self.cache = None;
+            self.invalidate();
         }
         if controls_changed {
             self.sim
                 .set_controls(store_controls::<A>(p, &self.input_vr))
                 .map_err(|e| bad(e.to_string()))?;
-            self.cache = None;
+            self.invalidate();
         }
         Ok(())
     }
@@ -300,6 +344,7 @@ impl<A: FmuAircraft> FmuModel for Flight<A> {
             AircraftBinding::Output(i) => self.derivatives()?.outputs.as_slice()[i],
             AircraftBinding::TrimControl(i) => self.trim.as_slice()[i],
             AircraftBinding::Surface(i) => self.sim.surfaces().as_slice()[i],
+            AircraftBinding::StateDot(i) => self.derivatives()?.state_dot.as_slice()[i],
             _ => f64::NAN,
         })
     }
@@ -321,7 +366,7 @@ impl<A: FmuAircraft> FmuModel for Flight<A> {
     fn step(&mut self, h_s: f64, _p: &P, log: &Logger) -> Result<Stepped, FmuError> {
         let n_events = self.sim.events().len();
         let status = self.sim.step(h_s).map_err(FmuError::Step)?;
-        self.cache = None;
+        self.invalidate();
         self.log_events_since(n_events, log);
         let recorded = self.record();
         if status == StepStatus::Ended {
@@ -366,9 +411,106 @@ impl<A: FmuAircraft> FmuModel for Flight<A> {
             trim,
             sim,
             cache: None,
+            jacobian: None,
             #[cfg(feature = "rerun")]
             recorder: None,
         })
+    }
+
+    const MODEL_EXCHANGE: bool = true;
+
+    /// Model Exchange flies the aircraft's own states: without actuators (whose positions
+    /// would be further states), turbulence (a sampled gust) or a recording (written at
+    /// communication points), each refused in the FMU's terms.
+    fn check_model_exchange(p: &P) -> Result<(), String> {
+        let refuse = |what: &str, fix: &str| {
+            Err(format!(
+                "Model Exchange flies the aircraft's states only: {what} is not available \
+                 there ({fix}, or use the Co-Simulation interface of the same FMU)"
+            ))
+        };
+        if p.bool(AircraftParam::Actuators) {
+            return refuse("aircraft.actuators", "set aircraft.actuators = false");
+        }
+        if p.severity() != acsim::turbulence::Severity::None {
+            return refuse("turbulence", "set turbulence.severity = 0");
+        }
+        if !p.string(AircraftParam::RecordingPath).is_empty() {
+            return refuse("a recording", "leave recording.path empty");
+        }
+        Ok(())
+    }
+
+    fn continuous_states(&self, x: &mut [f64]) -> Result<(), FmuError> {
+        x.copy_from_slice(self.sim.state().as_slice());
+        Ok(())
+    }
+
+    fn set_time(&mut self, t_s: f64) -> Result<(), FmuError> {
+        let state = *self.sim.state();
+        self.place("fmi2SetTime", t_s, state)
+    }
+
+    fn set_continuous_states(&mut self, x: &[f64]) -> Result<(), FmuError> {
+        const F: &str = "fmi2SetContinuousStates";
+        let state = vector::<A::State>("the state vector", x).map_err(|problem| {
+            FmuError::InvalidArgument {
+                function: F,
+                problem,
+            }
+        })?;
+        let t_s = self.sim.time_s();
+        self.place(F, t_s, state)
+    }
+
+    fn state_derivatives(&mut self, dx: &mut [f64]) -> Result<(), FmuError> {
+        dx.copy_from_slice(self.derivatives()?.state_dot.as_slice());
+        Ok(())
+    }
+
+    /// The core's own check of an accepted step's end (envelope, ground), with its event.
+    fn end_of_flight(&mut self, _p: &P) -> Option<String> {
+        let n = self.sim.events().len();
+        let status = self.sim.accept_state();
+        let ev = self.sim.events();
+        let news: Vec<String> = ev[n.min(ev.len())..]
+            .iter()
+            .map(|e| e.to_string())
+            .collect();
+        (status == StepStatus::Ended).then(|| {
+            self.sim
+                .end_event()
+                .map_or_else(|| news.join("; "), |e| e.to_string())
+        })
+    }
+
+    /// From the [`Jacobian`] at the current state and surfaces; with actuators (Co-Simulation
+    /// only) an input moves no output directly.
+    fn partial(
+        &mut self,
+        unknown: &Variable<AircraftBinding>,
+        known: &Variable<AircraftBinding>,
+        p: &P,
+    ) -> Result<f64, FmuError> {
+        use AircraftBinding as B;
+        let direct = !p.bool(AircraftParam::Actuators);
+        let by = match known.binding {
+            B::State(j) => By::State(j),
+            B::Control(j) if direct => By::Control(j),
+            B::Control(_) => return Ok(0.0),
+            B::Wind(k) => By::Wind(k),
+            _ => return Err(not_in_jacobian(known)),
+        };
+        let (of, scale) = match unknown.binding {
+            B::StateDot(i) => (Of::StateDot(i), 1.0),
+            B::State(i) => (Of::State(i), 1.0),
+            B::StateDeg(i) => (Of::State(i), 1f64.to_degrees()),
+            B::Output(i) => (Of::Output(i), 1.0),
+            B::Surface(i) => return Ok((direct && by == By::Control(i)) as u8 as f64),
+            B::TrimControl(_) => return Ok(0.0),
+            _ => return Err(not_in_jacobian(unknown)),
+        };
+        Ok(scale * self.jacobian(p)?.get(of, by))
     }
 
     fn finish(&mut self) -> Result<(), FmuError> {
@@ -377,5 +519,13 @@ impl<A: FmuAircraft> FmuModel for Flight<A> {
             r.finish().map_err(|e| FmuError::Recording(e.to_string()))?;
         }
         Ok(())
+    }
+}
+
+/// The error for a variable that is neither an unknown nor a known of the Jacobian.
+fn not_in_jacobian(v: &Variable<AircraftBinding>) -> FmuError {
+    FmuError::InvalidArgument {
+        function: "fmi2GetDirectionalDerivative",
+        problem: format!("`{}` is not in the Jacobian", v.name),
     }
 }

@@ -1,14 +1,21 @@
 //! The aircraft an FMU can fly ([`FmuAircraft`]): the F-16, the transport and the F-16 over
-//! the round Earth, each with its model and how the parameters make it, trim it and start it.
+//! the round Earth, each with its model (its table and dependency pattern, made once) and how
+//! the parameters make it, trim it and start it.
 
 use acsim::dynamics::Equations;
 use acsim::round_earth::RoundEarth;
 use acsim::trim::{Trim, TrimOptions};
 use acsim::{Aircraft, InertiaForm, Transport, TransportConfig, F16};
 
-use super::table::{self, AircraftBinding, AircraftParam};
+use std::sync::OnceLock;
+
+use acsim::EnvelopeLimit;
+
+use super::jacobian::{self, Pattern};
+use super::table::{build, f16_round_spec, f16_spec, transport_spec, TableSpec};
+use super::table::{AircraftBinding, AircraftParam};
 use crate::model::Params;
-use crate::model_description::Model;
+use crate::model_description::{Identity, Model, DEFAULT_STEP_SIZE_S};
 use crate::models::trim_failure::trim_failed;
 
 /// What moves an aircraft FMU's trim, or replaces it.
@@ -27,6 +34,11 @@ fn trim_at<A: Trim>(a: &A, p: &Params<AircraftBinding>) -> Result<(A::State, A::
     Ok((t.state, t.controls))
 }
 
+/// The dependency pattern of `A` at its generic points.
+fn pattern<A: FmuAircraft>() -> Pattern {
+    jacobian::pattern(A::generic_points(), A::with_wind)
+}
+
 /// An aircraft the FMU can fly: its model, and how parameters make the aircraft, its trim
 /// and its untrimmed initial state.
 pub trait FmuAircraft: Aircraft + 'static {
@@ -43,12 +55,34 @@ pub trait FmuAircraft: Aircraft + 'static {
         -> Result<(Self::State, Self::Controls), String>;
     /// The same aircraft in a steady wind `[north, east, down]`, ft/s.
     fn with_wind(self, wind_ned_fps: [f64; 3]) -> Result<Self, String>;
+    /// Flight conditions at which no partial derivative vanishes by accident (every angle,
+    /// rate and control off zero, away from the tables' breakpoints): where the model
+    /// description's dependencies are found (`jacobian::pattern`).
+    fn generic_points() -> Vec<(Self, Self::State, Self::Controls)>;
 }
+
+/// Two generic F-16 flat-Earth states and controls (see [`FmuAircraft::generic_points`]),
+/// flown with the c.g. off the reference position (at x_cg = x_cgr the CZ term of CM, and
+/// with it ∂q̇/∂β, vanishes).
+const F16_GENERIC: [([f64; 13], [f64; 4]); 2] = [
+    (
+        [
+            500.0, 0.12, 0.05, 0.3, 0.15, 0.7, 0.1, 0.05, -0.03, 1000.0, 2000.0, 10000.0, 45.0,
+        ],
+        [0.4, -2.5, 1.2, -0.8],
+    ),
+    (
+        [
+            700.0, 0.05, -0.03, -0.5, 0.02, -1.2, -0.2, 0.1, 0.05, -500.0, 300.0, 25000.0, 70.0,
+        ],
+        [0.8, 1.0, -2.0, 3.0],
+    ),
+];
 
 impl FmuAircraft for F16 {
     const EQUATIONS: Equations = Equations::FlatEuler;
     fn model() -> &'static Model<AircraftBinding> {
-        table::f16()
+        f16()
     }
     fn from_params(p: &Params<AircraftBinding>) -> Result<F16, String> {
         let form = match p.int(AircraftParam::InertiaForm) {
@@ -69,12 +103,28 @@ impl FmuAircraft for F16 {
     fn trimmed(&self, p: &Params<AircraftBinding>) -> Result<([f64; 13], [f64; 4]), String> {
         trim_at(self, p)
     }
+    fn generic_points() -> Vec<(F16, [f64; 13], [f64; 4])> {
+        F16_GENERIC
+            .iter()
+            .zip(GENERIC_XCG)
+            .map(|((x, u), xcg)| (generic_f16(xcg), *x, *u))
+            .collect()
+    }
+}
+
+/// The c.g. positions of the generic F-16 points.
+const GENERIC_XCG: [f64; 2] = [0.3, 0.32];
+
+fn generic_f16(xcg: f64) -> F16 {
+    F16::new()
+        .with_xcg(xcg)
+        .expect("a generic c.g. inside the data")
 }
 
 impl FmuAircraft for Transport {
     const EQUATIONS: Equations = Equations::FlatEuler;
     fn model() -> &'static Model<AircraftBinding> {
-        table::transport()
+        transport()
     }
     fn from_params(p: &Params<AircraftBinding>) -> Result<Transport, String> {
         let config = match p.int(AircraftParam::Configuration) {
@@ -103,6 +153,20 @@ impl FmuAircraft for Transport {
     fn trimmed(&self, p: &Params<AircraftBinding>) -> Result<([f64; 6], [f64; 2]), String> {
         trim_at(self, p)
     }
+    fn generic_points() -> Vec<(Transport, [f64; 6], [f64; 2])> {
+        vec![
+            (
+                Transport::new(),
+                [500.0, 0.08, 0.1, 0.02, 5000.0, 100.0],
+                [0.3, -3.0],
+            ),
+            (
+                Transport::new().with_config(TransportConfig::Landing),
+                [350.0, 0.15, 0.05, -0.01, 1000.0, -50.0],
+                [0.6, -6.0],
+            ),
+        ]
+    }
 }
 
 /// The F-16's 13-state flat-Earth initial state when not trimming.
@@ -126,7 +190,7 @@ fn flat_untrimmed(p: &Params<AircraftBinding>) -> [f64; 13] {
 impl FmuAircraft for RoundEarth<F16> {
     const EQUATIONS: Equations = Equations::RoundEarth;
     fn model() -> &'static Model<AircraftBinding> {
-        table::f16_round()
+        f16_round()
     }
     fn from_params(p: &Params<AircraftBinding>) -> Result<Self, String> {
         Ok(RoundEarth::new(<F16 as FmuAircraft>::from_params(p)?))
@@ -159,4 +223,93 @@ impl FmuAircraft for RoundEarth<F16> {
             .map_err(text)?;
         Ok((x, u))
     }
+    fn generic_points() -> Vec<(Self, [f64; 15], [f64; 4])> {
+        let places = [(37.0, -122.0), (-20.0, 45.0)];
+        F16_GENERIC
+            .iter()
+            .zip(places)
+            .map(|((x, u), (lat, lon))| {
+                let a = RoundEarth::new(generic_f16(0.3));
+                let x = a
+                    .state_from_flat(x, lat, lon, 0.0)
+                    .expect("a generic point is a valid flat state");
+                (a, x, *u)
+            })
+            .collect()
+    }
+}
+
+// ---- the three models: each table with its dependency pattern ----
+
+const AIRCRAFT_ABOUT: &str =
+    "Values are in the book's units (declared in modelDescription.xml with their SI \
+    factors); angles in rad are displayed in degrees. With <code>initial.trim_at_start</code> \
+    on (the default) the aircraft is trimmed wings-level at the initial condition during \
+    initialization; inputs the master has not set take the trimmed controls, which are \
+    also output as <code>trim.*</code>. The flight ends (fmi2DoStep returns fmi2Discard, \
+    fmi2Terminated is true, fmi2LastSuccessfulTime the end time) on ground contact and, if \
+    <code>solver.stop_on_envelope_exit</code> is on, on leaving the data envelope.";
+
+/// The model `identifier` described by `description`, its table built from the spec and the
+/// data envelope `table` gives, made once in `cell`. (A lazily computed constant: immutable once
+/// built, shared by all instances; there is no mutable global state.)
+fn aircraft_model(
+    cell: &'static OnceLock<Model<AircraftBinding>>,
+    identifier: &'static str,
+    description: &'static str,
+    table: impl FnOnce() -> (TableSpec, Vec<EnvelopeLimit>, Pattern),
+) -> &'static Model<AircraftBinding> {
+    cell.get_or_init(|| {
+        let id = Identity {
+            identifier,
+            description,
+            about: AIRCRAFT_ABOUT,
+            model_exchange: true,
+        };
+        let (spec, envelope, pattern) = table();
+        let names = (spec.states, spec.controls);
+        let variables = build(&spec, &envelope, &pattern);
+        Model::new(id, variables, names, DEFAULT_STEP_SIZE_S)
+    })
+}
+
+/// The F-16 model.
+pub fn f16() -> &'static Model<AircraftBinding> {
+    static M: OnceLock<Model<AircraftBinding>> = OnceLock::new();
+    let about = "Stevens & Lewis nonlinear F-16 (NASA TP-1538 aerodynamics), flat Earth, 6-DOF + \
+        engine lag; units of the book (ft, lbf, slug, rad; surfaces in deg) declared with SI factors";
+    let envelope = || F16::new().envelope().to_vec();
+    aircraft_model(&M, "F16", about, || {
+        (f16_spec(), envelope(), pattern::<F16>())
+    })
+}
+
+/// The transport model.
+pub fn transport() -> &'static Model<AircraftBinding> {
+    static M: OnceLock<Model<AircraftBinding>> = OnceLock::new();
+    let about = "Stevens & Lewis generic transport aircraft, longitudinal 3-DOF with analytic \
+        aerodynamics; units of the book (ft, lbf, rad; elevator in deg) declared with SI factors";
+    let envelope = || Transport::new().envelope().to_vec();
+    aircraft_model(&M, "Transport", about, || {
+        (transport_spec(), envelope(), pattern::<Transport>())
+    })
+}
+
+/// The F-16 over the round, rotating Earth.
+pub fn f16_round() -> &'static Model<AircraftBinding> {
+    static M: OnceLock<Model<AircraftBinding>> = OnceLock::new();
+    let about =
+        "Stevens & Lewis nonlinear F-16 over the round, rotating WGS-84 Earth (J2 gravity; \
+        ECI position, body velocity relative to the Earth, attitude quaternion); same aerodynamics \
+        and engine as F16; outputs geodetic latitude, longitude, height, NED velocity and Euler \
+        angles";
+    let envelope = || {
+        acsim::round_earth::RoundEarth::new(F16::new())
+            .envelope()
+            .to_vec()
+    };
+    aircraft_model(&M, "F16Round", about, || {
+        let pattern = pattern::<acsim::round_earth::RoundEarth<F16>>();
+        (f16_round_spec(), envelope(), pattern)
+    })
 }

@@ -3,15 +3,13 @@
 //! once, in the core), the steady-wind inputs, the FMU's parameters and what each row is bound
 //! to in the flight.
 
-use std::sync::OnceLock;
-
 use acsim::names::Named;
 use acsim::simulation::DEFAULT_GROUND_ALT_FT;
 use acsim::turbulence::Severity;
-use acsim::{defaults, Aircraft, EnvelopeLimit, EnvelopePolicy, SimConfig, Transport, F16};
+use acsim::{defaults, EnvelopeLimit, EnvelopePolicy, SimConfig};
 use acsim::{VarInfo, VarKind};
 
-use crate::model_description::{Identity, Model, DEFAULT_STEP_SIZE_S};
+use super::jacobian::{By, Of, Pattern};
 use crate::variables::{bound_params, Row, Start, Table, VarType, Variability, Variable};
 
 /// The aircraft FMUs' parameters (the same set for every aircraft; unused ones are not
@@ -81,6 +79,8 @@ pub enum AircraftBinding {
     /// Control position `i` the aircraft sees (the actuator's state; the control itself
     /// without actuators).
     Surface(usize),
+    /// The time derivative of state `i` (Model Exchange's `der(…)`).
+    StateDot(usize),
 }
 
 use AircraftParam as P;
@@ -208,11 +208,21 @@ const F16_FEEDTHROUGH: &[(&str, &[&str])] = &[
 ];
 
 /// The table for an aircraft whose data envelope is `envelope` (quoted in the inputs'
-/// descriptions).
-pub fn build(spec: &TableSpec, envelope: &[EnvelopeLimit]) -> Vec<Variable<AircraftBinding>> {
+/// descriptions) and whose Jacobian has the non-zero entries `pattern`: each output's and
+/// state derivative's dependencies on the inputs and the continuous states are read from it.
+///
+/// # Panics
+/// If the pattern's dependencies of an output on the controls are not the spec's
+/// `feedthrough` (the documented direct feedthrough and the numbers disagree).
+pub fn build(
+    spec: &TableSpec,
+    envelope: &[EnvelopeLimit],
+    pattern: &Pattern,
+) -> Vec<Variable<AircraftBinding>> {
     use AircraftBinding as B;
     let mut t = Table::default();
     let unit_of = |info: &VarInfo| Some(info.unit).filter(|u| *u != "1");
+    let control_vr = t.next_vr();
     for (i, c) in spec.controls.iter().enumerate() {
         let range = envelope
             .iter()
@@ -234,6 +244,7 @@ pub fn build(spec: &TableSpec, envelope: &[EnvelopeLimit]) -> Vec<Variable<Aircr
             B::Control(i),
         );
     }
+    let wind_vr = t.next_vr();
     for (i, (axis, what)) in [
         ("north", "towards north"),
         ("east", "towards east"),
@@ -252,23 +263,53 @@ pub fn build(spec: &TableSpec, envelope: &[EnvelopeLimit]) -> Vec<Variable<Aircr
     for &(p, start) in &spec.params {
         t.push(param_row(p).start(start), B::Param(p));
     }
+    let state_vr = t.next_vr();
+    let (n, m) = (spec.states.len(), spec.controls.len());
+    // The knowns `of` depends on, by value reference, ascending.
+    let deps = |of: Of| -> Vec<u32> {
+        let states = (0..n).filter(move |&j| pattern.depends(of, By::State(j)));
+        let controls = (0..m).filter(move |&j| pattern.depends(of, By::Control(j)));
+        let wind = (0..3).filter(move |&k| pattern.depends(of, By::Wind(k)));
+        let mut vr: Vec<u32> = states
+            .map(|j| state_vr + j as u32)
+            .chain(controls.map(|j| control_vr + j as u32))
+            .chain(wind.map(|k| wind_vr + k as u32))
+            .collect();
+        vr.sort_unstable();
+        vr
+    };
     let continuous =
         |name: String, description: String| Row::output(name, Variability::Continuous, description);
     for (i, s) in spec.states.iter().enumerate() {
         let row = continuous(format!("state.{}", s.name), s.description.into());
-        t.push(row.unit(unit_of(s)), B::State(i));
+        t.push(
+            row.unit(unit_of(s)).depends_on(deps(Of::State(i))),
+            B::State(i),
+        );
     }
     for (i, s) in spec.states.iter().enumerate() {
         if let Some(stem) = s.name.strip_suffix("_rad") {
             let description = format!("{} in degrees", s.description);
             let row = continuous(format!("deg.{stem}_deg"), description);
-            t.push(row.unit(Some("deg")), B::StateDeg(i));
+            t.push(
+                row.unit(Some("deg")).depends_on(deps(Of::State(i))),
+                B::StateDeg(i),
+            );
         }
     }
     for (i, o) in spec.outputs.iter().enumerate() {
+        let through: Vec<usize> = (0..m)
+            .filter(|&j| pattern.depends(Of::Output(i), By::Control(j)))
+            .collect();
+        assert_eq!(
+            through,
+            spec.feedthrough_of(o.name),
+            "the direct feedthrough of output `{}`: the Jacobian's (left) and the table's",
+            o.name
+        );
         let row = continuous(format!("output.{}", o.name), o.description.into());
         t.push(
-            row.unit(unit_of(o)).depends_on(spec.feedthrough_of(o.name)),
+            row.unit(unit_of(o)).depends_on(deps(Of::Output(i))),
             B::Output(i),
         );
     }
@@ -292,7 +333,20 @@ pub fn build(spec: &TableSpec, envelope: &[EnvelopeLimit]) -> Vec<Variable<Aircr
             c.description
         );
         let row = continuous(format!("surface.{}", c.name), description);
-        t.push(row.unit(unit_of(c)).depends_on(vec![i]), B::Surface(i));
+        t.push(
+            row.unit(unit_of(c)).depends_on(vec![control_vr + i as u32]),
+            B::Surface(i),
+        );
+    }
+    // The continuous states' derivatives (Model Exchange), last so that the value
+    // references above are those of the Co-Simulation-only FMUs before them.
+    for (i, s) in spec.states.iter().enumerate() {
+        let row = Row::derivative(
+            format!("der(state.{})", s.name),
+            state_vr + i as u32,
+            format!("time derivative of the {}", s.description),
+        );
+        t.push(row.depends_on(deps(Of::StateDot(i))), B::StateDot(i));
     }
     t.0
 }
@@ -389,68 +443,4 @@ pub fn transport_spec() -> TableSpec {
         // Thrust = f(VT)·throttle: direct feedthrough.
         feedthrough: &[("thrust_lbf", &["throttle"])],
     }
-}
-
-const AIRCRAFT_ABOUT: &str =
-    "Values are in the book's units (declared in modelDescription.xml with their SI \
-    factors); angles in rad are displayed in degrees. With <code>initial.trim_at_start</code> \
-    on (the default) the aircraft is trimmed wings-level at the initial condition during \
-    initialization; inputs the master has not set take the trimmed controls, which are \
-    also output as <code>trim.*</code>. The flight ends (fmi2DoStep returns fmi2Discard, \
-    fmi2Terminated is true, fmi2LastSuccessfulTime the end time) on ground contact and, if \
-    <code>solver.stop_on_envelope_exit</code> is on, on leaving the data envelope.";
-
-/// The model `identifier` described by `description`, its table built from the spec and the
-/// data envelope `table` gives, made once in `cell`. (A lazily computed constant: immutable once
-/// built, shared by all instances; there is no mutable global state.)
-fn aircraft_model(
-    cell: &'static OnceLock<Model<AircraftBinding>>,
-    identifier: &'static str,
-    description: &'static str,
-    table: impl FnOnce() -> (TableSpec, Vec<EnvelopeLimit>),
-) -> &'static Model<AircraftBinding> {
-    cell.get_or_init(|| {
-        let id = Identity {
-            identifier,
-            description,
-            about: AIRCRAFT_ABOUT,
-        };
-        let (spec, envelope) = table();
-        let names = (spec.states, spec.controls);
-        Model::new(id, build(&spec, &envelope), names, DEFAULT_STEP_SIZE_S)
-    })
-}
-
-/// The F-16 model.
-pub fn f16() -> &'static Model<AircraftBinding> {
-    static M: OnceLock<Model<AircraftBinding>> = OnceLock::new();
-    let about = "Stevens & Lewis nonlinear F-16 (NASA TP-1538 aerodynamics), flat Earth, 6-DOF + \
-        engine lag; units of the book (ft, lbf, slug, rad; surfaces in deg) declared with SI factors";
-    let envelope = || F16::new().envelope().to_vec();
-    aircraft_model(&M, "F16", about, || (f16_spec(), envelope()))
-}
-
-/// The transport model.
-pub fn transport() -> &'static Model<AircraftBinding> {
-    static M: OnceLock<Model<AircraftBinding>> = OnceLock::new();
-    let about = "Stevens & Lewis generic transport aircraft, longitudinal 3-DOF with analytic \
-        aerodynamics; units of the book (ft, lbf, rad; elevator in deg) declared with SI factors";
-    let envelope = || Transport::new().envelope().to_vec();
-    aircraft_model(&M, "Transport", about, || (transport_spec(), envelope()))
-}
-
-/// The F-16 over the round, rotating Earth.
-pub fn f16_round() -> &'static Model<AircraftBinding> {
-    static M: OnceLock<Model<AircraftBinding>> = OnceLock::new();
-    let about =
-        "Stevens & Lewis nonlinear F-16 over the round, rotating WGS-84 Earth (J2 gravity; \
-        ECI position, body velocity relative to the Earth, attitude quaternion); same aerodynamics \
-        and engine as F16; outputs geodetic latitude, longitude, height, NED velocity and Euler \
-        angles";
-    let envelope = || {
-        acsim::round_earth::RoundEarth::new(F16::new())
-            .envelope()
-            .to_vec()
-    };
-    aircraft_model(&M, "F16Round", about, || (f16_round_spec(), envelope()))
 }

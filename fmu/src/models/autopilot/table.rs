@@ -223,6 +223,7 @@ pub fn autopilot() -> &'static Model<AutopilotBinding> {
              heading/bank hold with yaw damper, auto-throttle; discrete, sampled every sample_time_s in \
              fmi2DoStep, its throttle and surface commands output one sample later",
             about: AUTOPILOT_ABOUT,
+            model_exchange: false,
         };
         Model::new(id, autopilot_table(), (&[], &[]), 0.02)
     })
