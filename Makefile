@@ -20,12 +20,13 @@ export RERUN_ANALYTICS := 0
 FMU_DIR := $(TARGET_DIR)/fmu
 FMU := $(FMU_DIR)/F16.fmu
 
-.PHONY: help venv build wheel fmu model-description libclang demo test lint cargo-test pytest pytest-rl rl-venv train bench clean
+.PHONY: help venv build wheel fmu cross-check model-description libclang demo test lint cargo-test pytest pytest-rl rl-venv train bench clean
 
 help:
 	@echo "make demo   - build, trim the F-16 and fly the demo scenario (CSV, PNG, .rrd in $(OUT)/)"
 	@echo "make test   - rustfmt, clippy, cargo tests, the demo and the pytest checks"
-	@echo "make fmu    - package $(FMU_DIR)/F16.fmu and Transport.fmu (FMI 2.0 Co-Simulation)"
+	@echo "make fmu    - package the FMUs into $(FMU_DIR) (FMI 2.0 Co-Simulation; aircraft also Model Exchange)"
+	@echo "make cross-check - the FMI Cross-Check layout in target/cross-check, validated by fmpy"
 	@echo "make bench  - benchmarks: core, analysis, recording, FMU DoStep (criterion + fmpy script)"
 	@echo "make venv   - the project's Python environment ($(VENV), pinned by requirements.txt)"
 	@echo "make wheel  - build the Python package (env/) and install it into $(VENV)"
@@ -93,6 +94,11 @@ fmu: build venv
 	$(TARGET_DIR)/release/package-fmu --out $(FMU_DIR)
 	$(PY) fmu/system.py --f16 $(FMU_DIR)/F16.fmu --autopilot $(FMU_DIR)/Autopilot.fmu \
 	    --out $(FMU_DIR)/F16Autopilot.fmu
+
+# The FMI Cross-Check layout of the FMUs (fmus/2.0/{cs,me}/linux64/acsim/<version>/<Model>/),
+# validated by fmpy's validate_repo and simulated against each reference.
+cross-check: fmu venv
+	$(PY) fmu/cross_check.py --fmu-dir $(FMU_DIR) --out target/cross-check --check
 
 # Regenerate the checked-in modelDescription.xml from the FMU's variable table.
 model-description:
