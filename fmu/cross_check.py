@@ -73,20 +73,25 @@ def trimmed_inputs(fmu: Path) -> dict[str, float]:
 
 
 def input_signals(model: str, fmu: Path) -> np.ndarray:
-    """The experiment's inputs: the trim (or the inputs' start values) plus, for the
-    aircraft, a smooth elevator pulse from 1 s to 3 s (one period of a 1-degree sine)."""
+    """The experiment's inputs: the trim (or the inputs' start values) plus a step pulse —
+    for the aircraft +1° of elevator from 1 s to 3 s, for the autopilot +1 000 ft of altitude
+    command from 1 s — each step written as two rows at the same time (the cross-check
+    rules' discontinuity), so that a Co-Simulation master holding the inputs over a step and a
+    Model Exchange one handling the time events see the same signal."""
     base = trimmed_inputs(fmu)
-    t = np.round(np.arange(START_S, STOP_S + STEP_S / 2, STEP_S), 10)
-    cols = {n: np.full(t.shape, v) for n, v in base.items()}
-    if "input.elevator_deg" in cols:
-        pulse = np.where((t >= 1.0) & (t <= 3.0), np.sin(math.pi * (t - 1.0)), 0.0)
-        cols["input.elevator_deg"] = cols["input.elevator_deg"] + pulse
-    if model == "Autopilot":  # an altitude-command step as a ramp, measured altitude held
-        cols["alt_cmd_ft"] = cols["alt_cmd_ft"] + np.clip((t - 1.0) * 500.0, 0.0, 1000.0)
-    out = np.zeros(t.shape, dtype=[("time", float)] + [(n, float) for n in cols])
+    grid = np.round(np.arange(START_S, STOP_S + STEP_S / 2, STEP_S), 10)
+    on, off = (1.0, 3.0) if model != "Autopilot" else (1.0, STOP_S + 1.0)
+    t = np.sort(np.concatenate([grid, [on, off][: 1 + (off <= STOP_S)]]))
+    # Rows at a step's time: the first before it, the second after it.
+    after = np.zeros(t.shape, dtype=bool)
+    after[1:] = t[1:] == t[:-1]
+    level = ((t > on) | ((t == on) & after)) & ((t < off) | ((t == off) & ~after))
+    name, amount = (("input.elevator_deg", 1.0) if model != "Autopilot" else ("alt_cmd_ft", 1000.0))
+    out = np.zeros(t.shape, dtype=[("time", float)] + [(n, float) for n in base])
     out["time"] = t
-    for n, v in cols.items():
+    for n, v in base.items():
         out[n] = v
+    out[name] = base[name] + amount * level
     return out
 
 
@@ -139,9 +144,9 @@ def write(fmu_dir: Path, out: Path) -> list[Path]:
             write_csv(d / f"{model}_ref.csv", ref)
             (d / f"{model}_ref.opt").write_text(
                 f"StepSize,{STEP_S}\nStartTime,{START_S}\nStopTime,{STOP_S}\nRelTol,{REL_TOL}\n")
-            what = ("the trimmed controls and a 1-degree elevator sine pulse from 1 s to 3 s"
+            what = ("the trimmed controls and +1 deg of elevator from 1 s to 3 s"
                     if model != "Autopilot" else
-                    "the inputs' start values and a 1 000 ft altitude-command ramp from 1 s")
+                    "the inputs' start values and +1 000 ft of altitude command from 1 s")
             (d / "README.md").write_text(README.format(
                 version=ver, model=model, kind={"cs": "Co-Simulation", "me": "Model Exchange"}[kind],
                 start=START_S, stop=STOP_S, step=STEP_S, tol=REL_TOL, what=what))
@@ -166,10 +171,14 @@ def check(out: Path) -> list[str]:
                            output_interval=opts["StepSize"], relative_tolerance=opts["RelTol"],
                            input=inputs, output=list(ref.dtype.names[1:]))
         problem = validate_result(res, ref, opts["StartTime"], opts["StopTime"])
-        worst = max(float(np.max(np.abs(res[n] - ref[n])) / max(np.ptp(ref[n]), 1e-12))
-                    for n in ref.dtype.names[1:])
+        # Away from the input's steps (where an output with direct feedthrough jumps and a
+        # sample may be taken on either side; a Model Exchange result also holds the event rows).
+        steps = inputs["time"][1:][np.diff(inputs["time"]) == 0]
+        away = ~np.isin(ref["time"], steps)
+        worst = max(float(np.max(np.abs(np.interp(ref["time"], res["time"], res[n]) - ref[n])[away])
+                          / max(np.ptp(ref[n]), 1e-12)) for n in ref.dtype.names[1:])
         print(f"  {kind}/{model}: {'ok' if problem is None else problem} "
-              f"(largest deviation {worst:.1e} of the signal's range)")
+              f"(largest deviation away from the input steps: {worst:.1e} of the signal's range)")
         if problem is not None:
             problems.append(f"{kind}/{model}: {problem}")
     return problems
