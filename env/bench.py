@@ -18,7 +18,10 @@ and 10, sim_hz = 100), for each SIMD level the CPU has (``acsim.cpu_features()["
 baseline < avx2 < avx512; the others are reported as skipped), with the ratios level vs
 baseline and 2 threads vs 1, all measured in this run, and the figures at N = 4096 on 2 threads
 marked against the targets (1 sub-step ≥ 5 M env-steps/s with AVX-512; 10 sub-steps ≥ 0.8 M).
-The full run takes a few minutes on a 2-core machine.
+
+Last, "2 threads vs 1" at the active level: the two envs measured alternately, the median of
+the pairs' ratios against the requirement (≥ 1.0× at every N, ≥ 1.6× at N ≥ 1024). The full run
+takes a few minutes on a 2-core machine.
 """
 
 from __future__ import annotations
@@ -175,6 +178,40 @@ def simd_section(quick: bool) -> None:
         print("    AVX-512 target not measurable: CPU lacks avx512")
 
 
+def threads_section(quick: bool) -> None:
+    """2 threads against 1 at the active SIMD level, robust to a noisy machine: the two envs
+    are made once and measured alternately, and each pair's ratio is taken; the median of
+    the pairs' ratios is the figure (min–max beside it)."""
+    sizes = [64, 1024] if quick else [64, 256, 1024, 4096]
+    pairs = 3 if quick else 7
+    budget = {1: 25_000, 10: 5_000} if quick else {1: 100_000, 10: 20_000}
+    active = acsim.cpu_features()["active"]
+    print(f"2 threads vs 1 ({active}, each pair measured back to back, median of {pairs} pairs;"
+          " requirement: >= 1.0x at every N, >= 1.6x at N >= 1024)")
+    print(f"  {'sub':>3} {'N':>5} {'1 thread':>12} {'2 threads':>12} {'2 vs 1':>7} {'min–max':>13}  verdict")
+    for sub in (1, 10):
+        for n in sizes:
+            steps = max(5, budget[sub] // n)
+            envs = {th: gym.make_vec(ENV_ID, num_envs=n, num_threads=th, agent_hz=100.0 / sub,
+                                     sim_hz=100.0) for th in (1, 2)}
+            r1s, r2s = [], []
+            for _ in range(pairs):
+                r1s.append(vector(envs[1], steps))
+                r2s.append(vector(envs[2], steps))
+            for e in envs.values():
+                e.close()
+            ratios = sorted(b / a for a, b in zip(r1s, r2s))
+            med = float(np.median(ratios))
+            need = 1.6 if n >= 1024 else 1.0
+            # Below 128 envs both run on one thread: equal up to noise.
+            if n < 128:
+                verdict = "one thread by design" if med >= 0.95 else "SLOWER"
+            else:
+                verdict = "ok" if med >= need else f"BELOW {need:.1f}x"
+            print(f"  {sub:3d} {n:5d} {np.median(r1s):12,.0f} {np.median(r2s):12,.0f} {med:6.2f}×"
+                  f" {ratios[0]:5.2f}–{ratios[-1]:.2f}×  {verdict}")
+
+
 def main() -> None:
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("--quick", action="store_true")
@@ -231,6 +268,8 @@ def main() -> None:
     print("(targets: ≥ 100 k agent steps/s single env at 10 sub-steps; ≥ 2 M env-steps/s vector on 2 cores)")
     print()
     simd_section(a.quick)
+    print()
+    threads_section(a.quick)
 
 
 if __name__ == "__main__":

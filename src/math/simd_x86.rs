@@ -522,11 +522,17 @@ impl Lane for F64x4 {
     }
     #[inline(always)]
     fn gather(values: &[f64], i: I4) -> F64x4 {
+        // Four scalar loads, not `vgatherdpd`: on the development VM (Xeon, 2 cores) the
+        // hardware gather made the AVX2 kernel slower than the SSE2 one; the loads make a
+        // 10-sub-step batch of 1024 aircraft 1.24× faster (median ratio of 7 alternated runs).
+        // (AVX-512's gather measured no worse within the noise: kept.)
         // SAFETY: see the module documentation; the indices are clamped into `values`.
         unsafe {
             let top = _mm_set1_epi32(values.len() as i32 - 1);
             let k = _mm_max_epi32(_mm_min_epi32(i.0, top), _mm_setzero_si128());
-            F64x4(_mm256_i32gather_pd::<8>(values.as_ptr(), k))
+            let mut ix = [0i32; 4];
+            _mm_storeu_si128(ix.as_mut_ptr() as *mut __m128i, k);
+            F64x4::from_array(ix.map(|j| *values.get_unchecked(j as usize)))
         }
     }
     #[inline(always)]
