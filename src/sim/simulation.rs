@@ -639,21 +639,24 @@ impl<A: Aircraft> Simulation<A> {
         self.accept_state()
     }
 
-    /// Place the flight at time `t_s` in `state` without stepping: a point of an outside
-    /// integrator (an FMU's Model Exchange solver), which may be a trial it discards, so
-    /// neither the envelope nor the ground is checked until [`Simulation::accept_state`].
-    /// The model must be evaluable there: its derivatives are returned, else nothing
-    /// changes.
+    /// Place the flight in `state` without stepping: a point of an outside integrator (an
+    /// FMU's Model Exchange solver), which may be a trial it discards, so neither the
+    /// envelope nor the ground is checked until [`Simulation::accept_state`]. The model must
+    /// be evaluable there: its derivatives are returned, else nothing changes.
     pub fn place(
         &mut self,
-        t_s: f64,
         state: A::State,
     ) -> Result<Derivatives<A::State, A::Outputs>, ModelError> {
         let d = self.aircraft.derivatives(&state, &self.surfaces)?;
         self.state = state;
+        Ok(d)
+    }
+
+    /// Set the time to `t_s` without moving the flight (an outside integrator's time; the
+    /// derivatives do not depend on it).
+    pub fn place_time(&mut self, t_s: f64) {
         self.base_t_s = t_s;
         self.base_steps = 0;
-        Ok(d)
     }
 
     /// Take the current point as the end of an accepted step: check the data envelope and

@@ -10,7 +10,6 @@ use super::Instance;
 use crate::error::FmuError;
 use crate::fmi2::ffi::Fmi2Status;
 use crate::fmi2::logger::Category;
-use crate::fmi2::state_machine::State;
 use crate::model::{FmuModel, Params};
 use crate::variables::{Causality, VarType};
 
@@ -57,19 +56,17 @@ impl<M: FmuModel> Instance<M> {
     }
 
     pub(super) fn me_set_time(&mut self, t_s: f64) -> Result<Fmi2Status, FmuError> {
+        let run = self.ensure_run()?;
         if !t_s.is_finite() {
             return Err(FmuError::InvalidArgument {
                 function: "fmi2SetTime",
                 problem: format!(
                     "time = {t_s} is not finite; the time stays {} s",
-                    self.me_time_s
+                    run.time_s()
                 ),
             });
         }
-        if let Some(run) = self.run.as_mut() {
-            run.set_time(t_s)?;
-        }
-        self.me_time_s = t_s;
+        run.set_time(t_s)?;
         Ok(Fmi2Status::Ok)
     }
 
@@ -113,10 +110,8 @@ impl<M: FmuModel> Instance<M> {
         };
         if !self.terminated {
             self.terminated = true;
-            let msg = format!(
-                "end of flight at t = {} s: {why}; terminateSimulation is true",
-                self.me_time_s
-            );
+            // The core's event names its time.
+            let msg = format!("end of flight: {why}; terminateSimulation is true");
             self.log.log(Fmi2Status::Ok, Category::Events, &msg);
         }
         true
@@ -180,13 +175,9 @@ impl<M: FmuModel> Instance<M> {
             }
             known_vars.push(v);
         }
-        if self.machine == State::InitializationMode {
-            self.ensure_run()?;
-        }
+        self.ensure_run()?;
         let p = Params::new(self.model, &self.store);
-        let run = self.run.as_mut().ok_or(FmuError::Initialization(
-            "the model is not running: initialization did not complete".into(),
-        ))?;
+        let run = self.run.as_mut().expect("ensured");
         let mut result = vec![0.0; unknowns.len()];
         // A pair ModelStructure declares independent is exactly 0.
         for (o, u) in result.iter_mut().zip(&unknown_vars) {

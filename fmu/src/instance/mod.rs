@@ -126,8 +126,6 @@ pub trait Slave: Send {
 pub struct Instance<M: FmuModel> {
     model: &'static Model<M::Binding>,
     interface: Interface,
-    /// Model Exchange: the time set by `fmi2SetTime`, s.
-    me_time_s: f64,
     log: Logger,
     machine: State,
     store: Vec<Option<Value>>,
@@ -181,7 +179,6 @@ impl<M: FmuModel> Instance<M> {
         Instance {
             model,
             interface,
-            me_time_s: 0.0,
             log,
             machine: State::Instantiated,
             store: start_store(model),
@@ -449,7 +446,6 @@ impl<M: FmuModel> Slave for Instance<M> {
             Interface::ModelExchange => State::EventMode,
         };
         self.last_successful_time_s = self.start_time_s;
-        self.me_time_s = self.start_time_s;
         Ok(Fmi2Status::Ok)
     }
 

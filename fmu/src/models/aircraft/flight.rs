@@ -138,21 +138,6 @@ impl<A: FmuAircraft> Flight<A> {
         Ok(self.cache.as_ref().expect("just computed"))
     }
 
-    /// Move the flight to `(t_s, state)` for Model Exchange (the core's `place`: no step,
-    /// no check), keeping the derivatives computed there.
-    fn place(&mut self, function: &'static str, t_s: f64, state: A::State) -> Result<(), FmuError> {
-        let d = self
-            .sim
-            .place(t_s, state)
-            .map_err(|e| FmuError::InvalidArgument {
-                function,
-                problem: format!("the model cannot be evaluated there: {e}; nothing changed"),
-            })?;
-        self.invalidate();
-        self.cache = Some(d);
-        Ok(())
-    }
-
     /// Forget what was computed at the old state, inputs or aircraft.
     fn invalidate(&mut self) {
         self.cache = None;
@@ -446,21 +431,27 @@ impl<A: FmuAircraft> FmuModel for Flight<A> {
         Ok(())
     }
 
+    /// The derivatives do not depend on the time: what was computed stays.
     fn set_time(&mut self, t_s: f64) -> Result<(), FmuError> {
-        let state = *self.sim.state();
-        self.place("fmi2SetTime", t_s, state)
+        self.sim.place_time(t_s);
+        Ok(())
     }
 
+    /// The core's `place` (no step, no check), keeping the derivatives computed there.
     fn set_continuous_states(&mut self, x: &[f64]) -> Result<(), FmuError> {
-        const F: &str = "fmi2SetContinuousStates";
-        let state = vector::<A::State>("the state vector", x).map_err(|problem| {
-            FmuError::InvalidArgument {
-                function: F,
-                problem,
-            }
+        let bad = |problem: String| FmuError::InvalidArgument {
+            function: "fmi2SetContinuousStates",
+            problem,
+        };
+        let state = vector::<A::State>("the state vector", x).map_err(bad)?;
+        let d = self.sim.place(state).map_err(|e| {
+            bad(format!(
+                "the model cannot be evaluated there: {e}; nothing changed"
+            ))
         })?;
-        let t_s = self.sim.time_s();
-        self.place(F, t_s, state)
+        self.invalidate();
+        self.cache = Some(d);
+        Ok(())
     }
 
     fn state_derivatives(&mut self, dx: &mut [f64]) -> Result<(), FmuError> {
@@ -470,17 +461,11 @@ impl<A: FmuAircraft> FmuModel for Flight<A> {
 
     /// The core's own check of an accepted step's end (envelope, ground), with its event.
     fn end_of_flight(&mut self, _p: &P) -> Option<String> {
-        let n = self.sim.events().len();
-        let status = self.sim.accept_state();
-        let ev = self.sim.events();
-        let news: Vec<String> = ev[n.min(ev.len())..]
-            .iter()
-            .map(|e| e.to_string())
-            .collect();
-        (status == StepStatus::Ended).then(|| {
+        (self.sim.accept_state() == StepStatus::Ended).then(|| {
             self.sim
                 .end_event()
-                .map_or_else(|| news.join("; "), |e| e.to_string())
+                .map(|e| e.to_string())
+                .unwrap_or_default()
         })
     }
 
